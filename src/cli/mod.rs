@@ -1,0 +1,51 @@
+//! Command-line shell: parses arguments with clap and hands each subcommand to its module.
+//! Every subcommand takes `--json` and then prints one JSON object with SI units in the
+//! field names; errors go to stderr with a non-zero exit code.
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+pub mod bag;
+pub mod optimize;
+pub mod output;
+pub mod soils;
+pub mod wheel;
+
+/// Wheel radius/width selection for a rocker-bogie rover with reconfigurable wheels.
+#[derive(Debug, Parser)]
+#[command(name = "wheel-reconfig", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// List the built-in soils with their parameters and units.
+    Soils(soils::Args),
+    /// Single-wheel test rig: sinkage, contact angles, drawbar pull, torque at a load and slip.
+    Wheel(wheel::Args),
+    /// Rocker-bogie design optimisation (thesis chapter 3).
+    Optimize(optimize::Args),
+    /// Inspect rosbag2 MCAP bags.
+    #[command(subcommand)]
+    Bag(bag::Command),
+}
+
+/// Runs the command line and maps errors to exit codes (1: bad input or failed run).
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Soils(a) => soils::run(a),
+        Command::Wheel(a) => wheel::run(a),
+        Command::Optimize(a) => optimize::run(a),
+        Command::Bag(c) => bag::run(c),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

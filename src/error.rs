@@ -1,0 +1,100 @@
+//! The crate's error type: every variant names the file, key, field or topic at fault.
+
+use std::path::PathBuf;
+
+/// Errors raised by the library. Messages are meant for a rover engineer reading a terminal.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A numeric parameter is NaN, infinite or outside its physical range.
+    #[error("{what} = {value}: {reason}")]
+    InvalidParameter {
+        what: String,
+        value: f64,
+        reason: String,
+    },
+    /// A name (soil, scenario, course, …) that is not known.
+    #[error("unknown {kind} '{name}' (known: {known})")]
+    UnknownName {
+        kind: &'static str,
+        name: String,
+        known: String,
+    },
+    /// A configuration file that cannot be parsed; `line` is 1-based where known.
+    #[error("{}{}: {msg}", file.display(), line.map(|l| format!(":{l}")).unwrap_or_default())]
+    Config {
+        file: PathBuf,
+        line: Option<usize>,
+        msg: String,
+    },
+    /// A file that cannot be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// A numerical solve that has no solution for the given inputs.
+    #[error("{0}")]
+    NoSolution(String),
+}
+
+/// Result alias for the library.
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// Wraps an I/O error with the path it concerns.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+
+    /// A YAML parse error located in `file`, with serde_yaml's line when it has one.
+    pub fn yaml(file: impl Into<PathBuf>, err: &serde_yaml::Error) -> Self {
+        Error::Config {
+            file: file.into(),
+            line: err.location().map(|l| l.line()),
+            msg: err.to_string(),
+        }
+    }
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub fn positive(what: impl Into<String>, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            what: what.into(),
+            value,
+            reason: "must be a finite number greater than zero".into(),
+        })
+    }
+}
+
+/// Checks that `value` is finite and not negative.
+pub fn non_negative(what: impl Into<String>, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            what: what.into(),
+            value,
+            reason: "must be a finite number, zero or greater".into(),
+        })
+    }
+}
+
+/// Checks that `value` is finite and within `[lo, hi]`.
+pub fn in_range(what: impl Into<String>, value: f64, lo: f64, hi: f64) -> Result<f64> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            what: what.into(),
+            value,
+            reason: format!("must be a finite number from {lo} to {hi}"),
+        })
+    }
+}

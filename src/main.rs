@@ -1,0 +1,5 @@
+//! The `wheel-reconfig` command line.
+
+fn main() -> std::process::ExitCode {
+    wheel_reconfig::cli::main()
+}

@@ -1,0 +1,311 @@
+//! Rigid wheel on deformable soil (thesis 4.2.1, eqs 4.1–4.14, with the errata of SPEC §2.1).
+//!
+//! Conventions: angles are measured from the local terrain normal through the wheel centre,
+//! positive towards the direction of travel, so the entry angle θf is positive and the exit
+//! angle θr is zero or negative. Drawbar pull is positive forward along the local tangent, the
+//! vertical force positive away from the ground, and the resistive torque positive when it
+//! opposes a wheel driven forward.
+
+use serde::Serialize;
+
+use super::quadrature;
+use super::soil::Soil;
+use crate::error::{in_range, positive, Error, Result};
+
+/// Largest entry angle the solvers search (80°): deeper than this the wheel is buried.
+pub const MAX_ENTRY_RAD: f64 = 80.0 * std::f64::consts::PI / 180.0;
+
+/// Wheel geometry.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Wheel {
+    pub radius_m: f64,
+    pub width_m: f64,
+}
+
+impl Wheel {
+    /// A validated wheel (radius and width finite and positive, at most 10 m).
+    pub fn new(radius_m: f64, width_m: f64) -> Result<Wheel> {
+        positive("wheel radius_m", radius_m)?;
+        positive("wheel width_m", width_m)?;
+        in_range("wheel radius_m", radius_m, 0.0, 10.0)?;
+        in_range("wheel width_m", width_m, 0.0, 10.0)?;
+        Ok(Wheel { radius_m, width_m })
+    }
+}
+
+/// Entry, exit and maximum-stress angles of a contact patch, radians.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ContactAngles {
+    pub entry_rad: f64,
+    pub exit_rad: f64,
+    pub max_stress_rad: f64,
+}
+
+impl ContactAngles {
+    /// Angles for entry angle θf on undisturbed level soil: θr from λ (4.8, erratum: negative)
+    /// and θm from a0, a1 and slip (4.10).
+    pub fn from_entry(soil: &Soil, entry_rad: f64, slip: f64) -> ContactAngles {
+        ContactAngles {
+            entry_rad,
+            exit_rad: exit_angle(soil.lambda, entry_rad),
+            max_stress_rad: max_stress_angle(soil, entry_rad, slip),
+        }
+    }
+
+    /// No contact.
+    pub const NONE: ContactAngles = ContactAngles {
+        entry_rad: 0.0,
+        exit_rad: 0.0,
+        max_stress_rad: 0.0,
+    };
+}
+
+/// Resultants at the wheel centre in the local (tangent, normal) frame (4.12–4.14).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct WheelForces {
+    /// Fx, N: net tractive force along the tangent (drawbar pull).
+    pub drawbar_pull_n: f64,
+    /// Fz, N: net force along the normal, carrying the wheel load.
+    pub vertical_n: f64,
+    /// T, N·m: resistive torque of the shear stress about the axle.
+    pub torque_nm: f64,
+}
+
+/// Sinkage h = r(1 − cos θf) of an entry angle (4.6, 4.7).
+pub fn sinkage_from_entry(radius_m: f64, entry_rad: f64) -> f64 {
+    radius_m * (1.0 - entry_rad.cos())
+}
+
+/// Entry angle θf = acos(1 − h/r) of a sinkage (4.7).
+pub fn entry_from_sinkage(radius_m: f64, sinkage_m: f64) -> f64 {
+    (1.0 - sinkage_m / radius_m).clamp(-1.0, 1.0).acos()
+}
+
+/// Exit angle θr = −acos(1 − λh/r) with h = r(1 − cos θf) (4.8; SPEC erratum: behind the
+/// vertical, so negative). λ = 0 gives θr = 0.
+pub fn exit_angle(lambda: f64, entry_rad: f64) -> f64 {
+    let ratio = 1.0 - lambda * (1.0 - entry_rad.cos());
+    -ratio.clamp(-1.0, 1.0).acos()
+}
+
+/// Angle of maximum normal stress θm = (a0 + a1·s)·θf (4.10).
+pub fn max_stress_angle(soil: &Soil, entry_rad: f64, slip: f64) -> f64 {
+    (soil.a0 + soil.a1 * slip) * entry_rad
+}
+
+/// Slip ratio (4.1) from the wheel-centre speed `v` along the local tangent and the rim
+/// speed `r·ω`; zero when both are (nearly) at rest, clamped to [−1, 1].
+pub fn slip_ratio(rim_speed_mps: f64, ground_speed_mps: f64) -> f64 {
+    const REST: f64 = 1e-9;
+    let (rw, v) = (rim_speed_mps, ground_speed_mps);
+    if rw.abs() < REST && v.abs() < REST {
+        return 0.0;
+    }
+    let s = if rw.abs() >= v.abs() {
+        (rw - v) / rw
+    } else {
+        (rw - v) / v
+    };
+    if s.is_finite() {
+        s.clamp(-1.0, 1.0)
+    } else {
+        0.0
+    }
+}
+
+/// Per-evaluation constants of the stress model.
+struct StressModel {
+    k_rn: f64,
+    cos_f: f64,
+    sin_f: f64,
+    n: f64,
+    c: f64,
+    tan_phi: f64,
+    r_over_k: f64,
+    slip: f64,
+    a: ContactAngles,
+}
+
+impl StressModel {
+    fn new(soil: &Soil, radius_m: f64, width_m: f64, a: ContactAngles, slip: f64) -> Self {
+        StressModel {
+            k_rn: soil.k_eq(width_m) * radius_m.powf(soil.n),
+            cos_f: a.entry_rad.cos(),
+            sin_f: a.entry_rad.sin(),
+            n: soil.n,
+            c: soil.cohesion_pa,
+            tan_phi: soil.friction_angle_rad().tan(),
+            r_over_k: radius_m / soil.shear_modulus_m,
+            slip,
+            a,
+        }
+    }
+
+    /// Normal stress σ(θ) (4.9): front region θm ≤ θ ≤ θf, and the rear region mapped onto it.
+    #[inline]
+    fn sigma(&self, theta: f64) -> f64 {
+        let a = &self.a;
+        let equivalent = if theta >= a.max_stress_rad || a.max_stress_rad <= a.exit_rad {
+            theta
+        } else {
+            a.entry_rad
+                - (theta - a.exit_rad) / (a.max_stress_rad - a.exit_rad)
+                    * (a.entry_rad - a.max_stress_rad)
+        };
+        let base = equivalent.cos() - self.cos_f;
+        if base > 0.0 {
+            self.k_rn * base.powf(self.n)
+        } else {
+            0.0
+        }
+    }
+
+    /// Shear stress τ(θ) (4.11) with the Janosi exponent's minus sign restored (SPEC §2.1).
+    /// For negative shear displacement (braking) the same law acts in reverse, bounded by the
+    /// Mohr–Coulomb limit.
+    #[inline]
+    fn tau(&self, theta: f64, sin_t: f64, sigma: f64) -> f64 {
+        let j = self.a.entry_rad - theta - (1.0 - self.slip) * (self.sin_f - sin_t);
+        let limit = self.c + sigma * self.tan_phi;
+        limit * (1.0 - (-self.r_over_k * j.abs()).exp()).copysign(j)
+    }
+}
+
+/// Normal stress σ(θ) at `theta` (4.9), Pa.
+pub fn normal_stress(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64, theta: f64) -> f64 {
+    StressModel::new(soil, wheel.radius_m, wheel.width_m, a, slip).sigma(theta)
+}
+
+/// Shear stress τ(θ) at `theta` (4.11, erratum applied), Pa.
+pub fn shear_stress(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64, theta: f64) -> f64 {
+    let m = StressModel::new(soil, wheel.radius_m, wheel.width_m, a, slip);
+    let s = m.sigma(theta);
+    m.tau(theta, theta.sin(), s)
+}
+
+/// Drawbar pull, vertical force and resistive torque of a rigid wheel (4.12–4.14) for the
+/// given contact angles and slip, by Gauss–Legendre quadrature on [θr, θm] and [θm, θf].
+pub fn rigid_forces(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64) -> WheelForces {
+    if a.entry_rad <= a.exit_rad {
+        return WheelForces::default();
+    }
+    let m = StressModel::new(soil, wheel.radius_m, wheel.width_m, a, slip);
+    let (mut fx, mut fz, mut t) = (0.0, 0.0, 0.0);
+    let mut segment = |lo: f64, hi: f64| {
+        if hi > lo {
+            quadrature::for_each_node(lo, hi, |theta, w| {
+                let (sin_t, cos_t) = theta.sin_cos();
+                let sigma = m.sigma(theta);
+                let tau = m.tau(theta, sin_t, sigma);
+                fx += w * (tau * cos_t - sigma * sin_t);
+                fz += w * (tau * sin_t + sigma * cos_t);
+                t += w * tau;
+            });
+        }
+    };
+    let mid = a.max_stress_rad.clamp(a.exit_rad, a.entry_rad);
+    segment(a.exit_rad, mid);
+    segment(mid, a.entry_rad);
+    let (r, b) = (wheel.radius_m, wheel.width_m);
+    WheelForces {
+        drawbar_pull_n: r * b * fx,
+        vertical_n: r * b * fz,
+        torque_nm: r * r * b * t,
+    }
+}
+
+/// Load carried at static contact angle θs (right side of 4.5):
+/// r^(n+1)(kc + kφ b) ∫_{−θs}^{θs} (cos θ − cos θs)^n cos θ dθ.
+pub fn static_load(soil: &Soil, wheel: &Wheel, theta_s: f64) -> f64 {
+    let (r, b, n) = (wheel.radius_m, wheel.width_m, soil.n);
+    let cs = theta_s.cos();
+    let half = quadrature::integrate(0.0, theta_s, |t| {
+        let base = t.cos() - cs;
+        if base > 0.0 {
+            base.powf(n) * t.cos()
+        } else {
+            0.0
+        }
+    });
+    r.powf(n + 1.0) * (soil.kc + soil.kphi * b) * 2.0 * half
+}
+
+/// Static contact angle θs for vertical load `load_n` (4.5), by Brent's method on
+/// (0, [`MAX_ENTRY_RAD`]] instead of the thesis's 0.001 rad stepping.
+pub fn static_contact_angle(soil: &Soil, wheel: &Wheel, load_n: f64) -> Result<f64> {
+    positive("wheel load_n", load_n)?;
+    solve_angle(load_n, "static contact angle", |t| {
+        static_load(soil, wheel, t)
+    })
+}
+
+/// Static sinkage hs = r(1 − cos θs) (4.6).
+pub fn static_sinkage(soil: &Soil, wheel: &Wheel, load_n: f64) -> Result<f64> {
+    Ok(sinkage_from_entry(
+        wheel.radius_m,
+        static_contact_angle(soil, wheel, load_n)?,
+    ))
+}
+
+/// A wheel in vertical equilibrium: the soil carries its load at this entry angle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Equilibrium {
+    pub angles: ContactAngles,
+    pub sinkage_m: f64,
+    pub slip: f64,
+    pub forces: WheelForces,
+}
+
+/// Solves for the entry angle at which `forces(θf)` carries `load_n` vertically, with any
+/// force model (rigid or elastic) given as a closure of the entry angle.
+pub fn equilibrium_with(
+    load_n: f64,
+    radius_m: f64,
+    slip: f64,
+    forces: impl Fn(f64) -> (ContactAngles, WheelForces),
+) -> Result<Equilibrium> {
+    positive("wheel load_n", load_n)?;
+    in_range("slip", slip, -1.0, 1.0)?;
+    let entry = solve_angle(load_n, "equilibrium entry angle", |t| {
+        forces(t).1.vertical_n
+    })?;
+    let (angles, f) = forces(entry);
+    Ok(Equilibrium {
+        angles,
+        sinkage_m: sinkage_from_entry(radius_m, entry),
+        slip,
+        forces: f,
+    })
+}
+
+/// Equilibrium of a rigid wheel on level, undisturbed soil at slip `slip`.
+pub fn rigid_equilibrium(
+    soil: &Soil,
+    wheel: &Wheel,
+    load_n: f64,
+    slip: f64,
+) -> Result<Equilibrium> {
+    equilibrium_with(load_n, wheel.radius_m, slip, |t| {
+        let a = ContactAngles::from_entry(soil, t, slip);
+        (a, rigid_forces(soil, wheel, a, slip))
+    })
+}
+
+/// Finds θ in (0, MAX_ENTRY_RAD] with `load(θ) = target`, `load` rising from 0.
+fn solve_angle(target: f64, what: &str, load: impl Fn(f64) -> f64) -> Result<f64> {
+    let hi_load = load(MAX_ENTRY_RAD);
+    if !hi_load.is_finite() || hi_load < target {
+        return Err(Error::NoSolution(format!(
+            "{what}: the soil cannot carry {target:.1} N on this wheel (at most {hi_load:.1} N \
+             before the entry angle reaches {:.0}°; the wheel would be buried)",
+            MAX_ENTRY_RAD.to_degrees()
+        )));
+    }
+    let lo = 1e-9;
+    let mut conv = roots::SimpleConvergency {
+        eps: 1e-10,
+        max_iter: 100,
+    };
+    roots::find_root_brent(lo, MAX_ENTRY_RAD, |t| load(t) - target, &mut conv)
+        .map_err(|e| Error::NoSolution(format!("{what} for {target:.1} N: {e:?}")))
+}

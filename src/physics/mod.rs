@@ -1,0 +1,10 @@
+//! Terramechanics and drive physics: soil, wheel–soil contact, closed-form metrics, motor.
+
+pub mod contact;
+pub mod motor;
+pub mod quadrature;
+pub mod soil;
+
+pub use contact::{ContactAngles, Equilibrium, Wheel, WheelForces};
+pub use motor::{Motor, MotorLaw};
+pub use soil::Soil;
