@@ -36,6 +36,9 @@ pub enum Error {
     /// A numerical solve that has no solution for the given inputs.
     #[error("{0}")]
     NoSolution(String),
+    /// Work stopped because the caller cancelled it (e.g. a time budget ran out).
+    #[error("cancelled: {0}")]
+    Cancelled(String),
 }
 
 /// Result alias for the library.

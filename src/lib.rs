@@ -12,3 +12,4 @@ pub mod physics;
 pub use error::{Error, Result};
 pub mod cli;
 pub mod plot;
+pub mod table;

@@ -9,6 +9,7 @@ pub mod bag;
 pub mod optimize;
 pub mod output;
 pub mod soils;
+pub mod table;
 pub mod wheel;
 
 /// Wheel radius/width selection for a rocker-bogie rover with reconfigurable wheels.
@@ -27,6 +28,9 @@ pub enum Command {
     Wheel(wheel::Args),
     /// Rocker-bogie design optimisation (thesis chapter 3).
     Optimize(optimize::Args),
+    /// Look-up table: score metrics, show the table, look a terrain up.
+    #[command(subcommand)]
+    Table(table::Command),
     /// Inspect rosbag2 MCAP bags.
     #[command(subcommand)]
     Bag(bag::Command),
@@ -39,6 +43,7 @@ pub fn main() -> ExitCode {
         Command::Soils(a) => soils::run(a),
         Command::Wheel(a) => wheel::run(a),
         Command::Optimize(a) => optimize::run(a),
+        Command::Table(c) => table::run(c),
         Command::Bag(c) => bag::run(c),
     };
     match result {

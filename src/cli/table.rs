@@ -1,0 +1,314 @@
+//! `wheel-reconfig table …`: build, score, show and look up the wheel look-up table.
+
+use anyhow::Context;
+use serde::Serialize;
+use std::path::PathBuf;
+
+use super::output::{print_json, print_table};
+use crate::table::{metrics_csv, score, winner, Query, Table, Weights};
+
+/// Subcommands of `table`.
+#[derive(Debug, clap::Subcommand)]
+pub enum Command {
+    /// Score externally measured or simulated metrics (CSV: scenario,radius_m,width_m,slip,egp_pa,power_w).
+    Score(ScoreArgs),
+    /// Print the table's winners as a grid (soil × terrain).
+    Show(ShowArgs),
+    /// Look a terrain up: the choice, where it came from, and its expected slip, power and EGP.
+    Lookup(LookupArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct ScoreArgs {
+    /// Metrics CSV, one row per (scenario, candidate); optional 7th column `stuck` (true/false).
+    #[arg(long)]
+    pub metrics: PathBuf,
+    /// Metric weights, e.g. `slip=5,egp=1,power=1` (those are the defaults).
+    #[arg(long, default_value = "slip=5,egp=1,power=1")]
+    pub weights: String,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct ShowArgs {
+    /// Table file.
+    #[arg(long, default_value = "config/lookup_table.yaml")]
+    pub table: PathBuf,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct LookupArgs {
+    /// Table file.
+    #[arg(long, default_value = "config/lookup_table.yaml")]
+    pub table: PathBuf,
+    /// Soil class label, e.g. `sandy_loam`.
+    #[arg(long)]
+    pub soil: String,
+    /// Slope, degrees (positive uphill).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub slope: f64,
+    /// Obstacle height, m.
+    #[arg(long, default_value_t = 0.0)]
+    pub obstacle: f64,
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs a `table` subcommand.
+pub fn run(command: &Command) -> anyhow::Result<()> {
+    match command {
+        Command::Score(a) => run_score(a),
+        Command::Show(a) => run_show(a),
+        Command::Lookup(a) => run_lookup(a),
+    }
+}
+
+#[derive(Serialize)]
+struct ScoredCandidate {
+    radius_m: f64,
+    width_m: f64,
+    slip: f64,
+    egp_pa: f64,
+    power_w: f64,
+    goodness_slip: f64,
+    goodness_egp: f64,
+    goodness_power: f64,
+    /// None when the candidate is disqualified (stuck).
+    total_goodness: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct ScoredScenario {
+    scenario: String,
+    candidates: Vec<ScoredCandidate>,
+    winner_radius_m: Option<f64>,
+    winner_width_m: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct ScoreReport {
+    weights: Weights,
+    scenarios: Vec<ScoredScenario>,
+}
+
+fn run_score(a: &ScoreArgs) -> anyhow::Result<()> {
+    let weights = Weights::parse(&a.weights).context("--weights")?;
+    let rows = metrics_csv::read_file(&a.metrics)?;
+    let mut scenarios = Vec::new();
+    for s in rows {
+        let metrics: Vec<_> = s.candidates.iter().map(|c| c.metrics).collect();
+        let g = score(&metrics, &weights)
+            .with_context(|| format!("{}: scenario '{}'", a.metrics.display(), s.scenario))?;
+        let w = winner(&g).and_then(|i| s.candidates.get(i));
+        scenarios.push(ScoredScenario {
+            winner_radius_m: w.map(|c| c.radius_m),
+            winner_width_m: w.map(|c| c.width_m),
+            candidates: s
+                .candidates
+                .iter()
+                .zip(&g)
+                .map(|(c, g)| ScoredCandidate {
+                    radius_m: c.radius_m,
+                    width_m: c.width_m,
+                    slip: c.metrics.slip,
+                    egp_pa: c.metrics.egp_pa,
+                    power_w: c.metrics.power_w,
+                    goodness_slip: g.slip,
+                    goodness_egp: g.egp,
+                    goodness_power: g.power,
+                    total_goodness: g.total,
+                })
+                .collect(),
+            scenario: s.scenario,
+        });
+    }
+    let report = ScoreReport { weights, scenarios };
+    if a.json {
+        return print_json(&report);
+    }
+    let mut rows = Vec::new();
+    for s in &report.scenarios {
+        for c in &s.candidates {
+            let win = s.winner_radius_m == Some(c.radius_m) && s.winner_width_m == Some(c.width_m);
+            rows.push(vec![
+                s.scenario.clone(),
+                format!("{:.3}", c.radius_m),
+                format!("{:.3}", c.width_m),
+                format!("{:.1}", c.goodness_slip),
+                format!("{:.1}", c.goodness_egp),
+                format!("{:.1}", c.goodness_power),
+                c.total_goodness
+                    .map(|t| format!("{t:.0}"))
+                    .unwrap_or_else(|| "stuck".into()),
+                if win {
+                    "<- winner".into()
+                } else {
+                    String::new()
+                },
+            ]);
+        }
+    }
+    print_table(
+        &[
+            "scenario", "radius_m", "width_m", "G_slip", "G_egp", "G_power", "total", "",
+        ],
+        &rows,
+    );
+    Ok(())
+}
+
+fn run_show(a: &ShowArgs) -> anyhow::Result<()> {
+    let t = Table::load(&a.table, None)?;
+    #[derive(Serialize)]
+    struct Row {
+        soil: String,
+        terrain: String,
+        winner_radius_m: Option<f64>,
+        winner_width_m: Option<f64>,
+        expected_slip: Option<f64>,
+        expected_power_w: Option<f64>,
+        expected_egp_pa: Option<f64>,
+    }
+    let rows: Vec<Row> = t
+        .cells
+        .iter()
+        .map(|c| {
+            let w = c
+                .winner
+                .and_then(|i| t.candidates.get(i).zip(c.metrics.get(i)));
+            Row {
+                soil: c.soil.clone(),
+                terrain: c.terrain.to_string(),
+                winner_radius_m: w.map(|(c, _)| c.radius_m),
+                winner_width_m: w.map(|(c, _)| c.width_m),
+                expected_slip: w.map(|(_, m)| m.slip),
+                expected_power_w: w.map(|(_, m)| m.power_w),
+                expected_egp_pa: w.map(|(_, m)| m.egp_pa),
+            }
+        })
+        .collect();
+    if a.json {
+        #[derive(Serialize)]
+        struct Show<'a> {
+            table: String,
+            made_by: &'a str,
+            fingerprint: &'a str,
+            cells: Vec<Row>,
+        }
+        return print_json(&Show {
+            table: a.table.display().to_string(),
+            made_by: &t.made_by,
+            fingerprint: &t.fingerprint,
+            cells: rows,
+        });
+    }
+    println!(
+        "{} — made by {}, fingerprint {}",
+        a.table.display(),
+        t.made_by,
+        t.fingerprint.get(..12).unwrap_or("")
+    );
+    let mut terrains: Vec<String> = Vec::new();
+    for r in &rows {
+        if !terrains.contains(&r.terrain) {
+            terrains.push(r.terrain.clone());
+        }
+    }
+    let mut soils: Vec<String> = Vec::new();
+    for r in &rows {
+        if !soils.contains(&r.soil) {
+            soils.push(r.soil.clone());
+        }
+    }
+    let mut header = vec!["soil \\ terrain (winner r/b, mm)"];
+    header.extend(terrains.iter().map(String::as_str));
+    let body: Vec<Vec<String>> = soils
+        .iter()
+        .map(|s| {
+            let mut line = vec![s.clone()];
+            for t in &terrains {
+                let cell = rows.iter().find(|r| &r.soil == s && &r.terrain == t);
+                line.push(
+                    match cell.and_then(|r| r.winner_radius_m.zip(r.winner_width_m)) {
+                        Some((r, b)) => format!("{:.0}/{:.0}", r * 1000.0, b * 1000.0),
+                        None if cell.is_some() => "stuck".into(),
+                        None => "-".into(),
+                    },
+                );
+            }
+            line
+        })
+        .collect();
+    print_table(&header, &body);
+    Ok(())
+}
+
+fn run_lookup(a: &LookupArgs) -> anyhow::Result<()> {
+    let t = Table::load(&a.table, None)?;
+    let q = Query {
+        soil: &a.soil,
+        slope_deg: a.slope,
+        obstacle_m: a.obstacle,
+    };
+    #[derive(Serialize)]
+    struct Answer {
+        found: bool,
+        terrain_key: Option<String>,
+        radius_m: Option<f64>,
+        width_m: Option<f64>,
+        expected_slip: Option<f64>,
+        expected_power_w: Option<f64>,
+        expected_egp_pa: Option<f64>,
+        reason: String,
+    }
+    let answer = match t.lookup(&q, None, 0.0) {
+        Ok(hit) => {
+            let cell = t.cells.get(hit.cell);
+            let cand = t.candidates.get(hit.candidate);
+            let m = cell.and_then(|c| c.metrics.get(hit.candidate));
+            Answer {
+                found: true,
+                terrain_key: cell.map(|c| c.key()),
+                radius_m: cand.map(|c| c.radius_m),
+                width_m: cand.map(|c| c.width_m),
+                expected_slip: m.map(|m| m.slip),
+                expected_power_w: m.map(|m| m.power_w),
+                expected_egp_pa: m.map(|m| m.egp_pa),
+                reason: format!(
+                    "table cell {} (nearest grid point)",
+                    cell.map(|c| c.key()).unwrap_or_default()
+                ),
+            }
+        }
+        Err(miss) => Answer {
+            found: false,
+            terrain_key: None,
+            radius_m: None,
+            width_m: None,
+            expected_slip: None,
+            expected_power_w: None,
+            expected_egp_pa: None,
+            reason: format!("{miss}: the node would simulate the candidates on demand"),
+        },
+    };
+    if a.json {
+        return print_json(&answer);
+    }
+    match (answer.radius_m, answer.width_m) {
+        (Some(r), Some(b)) => {
+            println!("radius {r:.3} m, width {b:.3} m — {}", answer.reason);
+            println!(
+                "expected slip {:.3}, power {:.2} W, EGP {:.0} Pa",
+                answer.expected_slip.unwrap_or(f64::NAN),
+                answer.expected_power_w.unwrap_or(f64::NAN),
+                answer.expected_egp_pa.unwrap_or(f64::NAN)
+            );
+        }
+        _ => println!("no table entry — {}", answer.reason),
+    }
+    Ok(())
+}

@@ -1,0 +1,133 @@
+//! Building a table: every candidate on every grid cell, in parallel, scored per cell.
+
+use rayon::prelude::*;
+use sha2::{Digest, Sha256};
+
+use super::grid::{Candidate, Grid, RunSpec, TerrainKind};
+use super::lookup::{Cell, Table};
+use super::score::Metrics;
+use crate::error::{Error, Result};
+use crate::physics::Soil;
+
+/// Version of the physics + plant model; bump it when results change so old tables are
+/// detected as stale.
+pub const MODEL_VERSION: &str = "1";
+
+/// What the table builder and the on-demand decision need from a plant model.
+pub trait CandidateSimulator: Sync {
+    /// Metrics of one candidate on one terrain; must poll `cancel` and stop early with
+    /// [`Error::Cancelled`] when it returns true.
+    fn simulate(
+        &self,
+        soil: &Soil,
+        terrain: TerrainKind,
+        candidate: Candidate,
+        run: &RunSpec,
+        cancel: &dyn Fn() -> bool,
+    ) -> Result<Metrics>;
+    /// Width of the wheel at `radius_m` on the actuator's coupling curve.
+    fn width_for(&self, radius_m: f64) -> Result<f64>;
+    /// Canonical text of everything besides the grid that determines results (rover
+    /// configuration, model options), for the fingerprint.
+    fn inputs(&self) -> String;
+}
+
+/// The candidates of a grid on the simulator's coupling curve.
+pub fn candidates(grid: &Grid, sim: &dyn CandidateSimulator) -> Result<Vec<Candidate>> {
+    grid.radii()
+        .into_iter()
+        .map(|r| {
+            Ok(Candidate {
+                radius_m: r,
+                width_m: sim.width_for(r)?,
+            })
+        })
+        .collect()
+}
+
+/// SHA-256 over the model version, the simulator inputs, the grid and the soils.
+pub fn fingerprint(grid: &Grid, soils: &[Soil], sim: &dyn CandidateSimulator) -> String {
+    let mut h = Sha256::new();
+    h.update(MODEL_VERSION.as_bytes());
+    h.update(b"\0");
+    h.update(sim.inputs().as_bytes());
+    h.update(b"\0");
+    h.update(serde_json::to_string(grid).unwrap_or_default().as_bytes());
+    h.update(b"\0");
+    h.update(serde_json::to_string(soils).unwrap_or_default().as_bytes());
+    h.finalize().iter().map(|b| format!("{b:02x}")).collect()
+}
+
+/// Resolves the grid's soils (built-in names or files).
+pub fn grid_soils(grid: &Grid) -> Result<Vec<Soil>> {
+    grid.soils.iter().map(|s| Soil::resolve(s)).collect()
+}
+
+/// Builds the table on `jobs` threads; `progress` is called once per finished run.
+pub fn build(
+    grid: &Grid,
+    sim: &dyn CandidateSimulator,
+    jobs: usize,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Table> {
+    grid.validate()?;
+    let soils = grid_soils(grid)?;
+    let candidates = candidates(grid, sim)?;
+    let terrains = grid.terrains();
+    let mut runs: Vec<(usize, TerrainKind, Candidate)> = Vec::new();
+    for si in 0..soils.len() {
+        for t in &terrains {
+            runs.extend(candidates.iter().map(|c| (si, *t, *c)));
+        }
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.max(1))
+        .build()
+        .map_err(|e| Error::NoSolution(format!("cannot start {jobs} worker threads: {e}")))?;
+    let never = || false;
+    let metrics: Vec<Result<Metrics>> = pool.install(|| {
+        runs.par_iter()
+            .map(|(si, t, c)| {
+                let soil = soils
+                    .get(*si)
+                    .ok_or_else(|| Error::NoSolution("soil index".into()))?;
+                let m = sim.simulate(soil, *t, *c, &grid.run, &never).map_err(|e| {
+                    Error::NoSolution(format!(
+                        "{} on {t} with r = {} m: {e}",
+                        soil.name, c.radius_m
+                    ))
+                });
+                progress();
+                m
+            })
+            .collect()
+    });
+    let mut metrics = metrics.into_iter();
+    let mut cells = Vec::with_capacity(soils.len() * terrains.len());
+    for soil in &soils {
+        for t in &terrains {
+            let m: Vec<Metrics> = metrics
+                .by_ref()
+                .take(candidates.len())
+                .collect::<Result<_>>()?;
+            cells.push(Cell::new(&soil.name, *t, m, grid, &candidates)?);
+        }
+    }
+    let made_by = format!(
+        "wheel-reconfig {} (model {MODEL_VERSION})",
+        env!("CARGO_PKG_VERSION")
+    );
+    Ok(Table::new(
+        fingerprint(grid, &soils, sim),
+        made_by,
+        grid.clone(),
+        soils,
+        candidates,
+        cells,
+    ))
+}
+
+/// Number of simulation runs a grid needs.
+pub fn run_count(grid: &Grid) -> Result<usize> {
+    Ok(grid_soils(grid)?.len() * grid.terrains().len() * grid.candidates.count)
+}
