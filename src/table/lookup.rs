@@ -285,11 +285,13 @@ impl Table {
         let prev = previous.and_then(|p| self.cells.get(p).map(|c| (p, c)));
         let prev_on = |axis: Axis| {
             prev.filter(|(_, c)| c.soil == q.soil)
-                .filter(|(_, c)| match (axis, c.terrain) {
-                    (_, TerrainKind::Flat) => true,
-                    (Axis::Slope, TerrainKind::Slope { .. }) => true,
-                    (Axis::Obstacle, TerrainKind::Obstacle { .. }) => true,
-                    _ => false,
+                .filter(|(_, c)| {
+                    matches!(
+                        (axis, c.terrain),
+                        (_, TerrainKind::Flat)
+                            | (Axis::Slope, TerrainKind::Slope { .. })
+                            | (Axis::Obstacle, TerrainKind::Obstacle { .. })
+                    )
                 })
                 .map(|(i, _)| i)
         };
