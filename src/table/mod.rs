@@ -7,6 +7,7 @@ mod lookup;
 pub mod metrics_csv;
 mod ondemand;
 mod score;
+mod steady;
 
 pub use build::{
     build, candidates, fingerprint, grid_soils, run_count, CandidateSimulator, MODEL_VERSION,
@@ -15,6 +16,7 @@ pub use grid::{Candidate, CandidateSpec, Grid, RunSpec, TerrainKind};
 pub use lookup::{soil_distance, Cell, Hit, Miss, Query, Table, FORMAT};
 pub use ondemand::{OnDemand, OnDemandKey};
 pub use score::{score, winner, Goodness, Metrics, Weights};
+pub use steady::{SteadyStateSimulator, WheelPoint};
 
 use crate::error::{Error, Result};
 use std::io::Write;
