@@ -5,17 +5,48 @@ use serde::Serialize;
 use std::path::PathBuf;
 
 use super::output::{print_json, print_table};
-use crate::table::{metrics_csv, score, winner, Query, Table, Weights};
+use crate::table::{
+    build, metrics_csv, run_count, score, winner, CandidateSimulator, Grid, Query,
+    SteadyStateSimulator, Table, Weights,
+};
 
 /// Subcommands of `table`.
 #[derive(Debug, clap::Subcommand)]
 pub enum Command {
+    /// Simulate every candidate on every grid cell and write the table (uses all cores).
+    Build(BuildArgs),
     /// Score externally measured or simulated metrics (CSV: scenario,radius_m,width_m,slip,egp_pa,power_w).
     Score(ScoreArgs),
     /// Print the table's winners as a grid (soil × terrain).
     Show(ShowArgs),
     /// Look a terrain up: the choice, where it came from, and its expected slip, power and EGP.
     Lookup(LookupArgs),
+}
+
+/// Which model simulates the candidates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Model {
+    /// Quasi-static single-wheel model (fast; equal load sharing, steady slip).
+    Steady,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct BuildArgs {
+    /// Grid file.
+    #[arg(long, default_value = "config/table_grid.yaml")]
+    pub grid: PathBuf,
+    /// Output table file (written atomically).
+    #[arg(long, default_value = "config/lookup_table.yaml")]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Model that simulates the candidates.
+    #[arg(long, value_enum, default_value_t = Model::Steady)]
+    pub model: Model,
+    /// Print a JSON summary instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, clap::Args)]
@@ -61,10 +92,78 @@ pub struct LookupArgs {
 /// Runs a `table` subcommand.
 pub fn run(command: &Command) -> anyhow::Result<()> {
     match command {
+        Command::Build(a) => run_build(a),
         Command::Score(a) => run_score(a),
         Command::Show(a) => run_show(a),
         Command::Lookup(a) => run_lookup(a),
     }
+}
+
+/// The simulator a table's `model` field names.
+pub fn simulator_by_name(name: &str) -> anyhow::Result<Box<dyn CandidateSimulator>> {
+    use clap::ValueEnum;
+    let model =
+        Model::from_str(name, true).map_err(|_| anyhow::anyhow!("unknown table model '{name}'"))?;
+    Ok(simulator(model))
+}
+
+/// The simulator behind `--model`.
+pub fn simulator(model: Model) -> Box<dyn CandidateSimulator> {
+    match model {
+        Model::Steady => Box::new(SteadyStateSimulator::default()),
+    }
+}
+
+fn run_build(a: &BuildArgs) -> anyhow::Result<()> {
+    let grid = Grid::from_file(&a.grid)?;
+    let sim = simulator(a.model);
+    let jobs = a.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
+    anyhow::ensure!(jobs > 0, "--jobs must be at least 1");
+    let runs = run_count(&grid)?;
+    let bar = indicatif::ProgressBar::new(runs as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} runs, ETA {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let started = std::time::Instant::now();
+    let table = build(&grid, sim.as_ref(), jobs, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    table.save(&a.out)?;
+    let seconds = started.elapsed().as_secs_f64();
+    let stuck_cells = table.cells.iter().filter(|c| c.winner.is_none()).count();
+    if a.json {
+        #[derive(Serialize)]
+        struct Built {
+            out: String,
+            runs: usize,
+            cells: usize,
+            cells_all_stuck: usize,
+            jobs: usize,
+            wall_s: f64,
+            fingerprint: String,
+        }
+        return print_json(&Built {
+            out: a.out.display().to_string(),
+            runs,
+            cells: table.cells.len(),
+            cells_all_stuck: stuck_cells,
+            jobs,
+            wall_s: seconds,
+            fingerprint: table.fingerprint.clone(),
+        });
+    }
+    println!(
+        "wrote {}: {} cells, {runs} runs on {jobs} threads in {seconds:.1} s ({stuck_cells} cells where every candidate got stuck)",
+        a.out.display(),
+        table.cells.len()
+    );
+    Ok(())
 }
 
 #[derive(Serialize)]

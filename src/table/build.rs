@@ -25,6 +25,8 @@ pub trait CandidateSimulator: Sync {
         run: &RunSpec,
         cancel: &dyn Fn() -> bool,
     ) -> Result<Metrics>;
+    /// Short name of the model (`plant`, `steady`), recorded in the table.
+    fn name(&self) -> &'static str;
     /// Width of the wheel at `radius_m` on the actuator's coupling curve.
     fn width_for(&self, radius_m: f64) -> Result<f64>;
     /// Canonical text of everything besides the grid that determines results (rover
@@ -114,11 +116,12 @@ pub fn build(
         }
     }
     let made_by = format!(
-        "wheel-reconfig {} (model {MODEL_VERSION})",
+        "wheel-reconfig {} (model version {MODEL_VERSION})",
         env!("CARGO_PKG_VERSION")
     );
     Ok(Table::new(
         fingerprint(grid, &soils, sim),
+        sim.name().to_string(),
         made_by,
         grid.clone(),
         soils,

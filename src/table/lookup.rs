@@ -77,6 +77,8 @@ pub struct Table {
     pub format: String,
     /// SHA-256 of the model version, rover configuration, grid and soils that made it.
     pub fingerprint: String,
+    /// The model that simulated the candidates (`plant`, `steady`).
+    pub model: String,
     /// What made it (free text: crate and model version).
     pub made_by: String,
     pub grid: Grid,
@@ -156,6 +158,7 @@ impl Table {
     /// Assembles a table and builds its index.
     pub fn new(
         fingerprint: String,
+        model: String,
         made_by: String,
         grid: Grid,
         soils: Vec<Soil>,
@@ -165,6 +168,7 @@ impl Table {
         let mut t = Table {
             format: FORMAT.into(),
             fingerprint,
+            model,
             made_by,
             grid,
             soils,

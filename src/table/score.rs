@@ -148,7 +148,10 @@ pub fn score(metrics: &[Metrics], weights: &Weights) -> Result<Vec<Goodness>> {
     for (i, m) in metrics.iter().enumerate() {
         m.validate(&format!("candidate {}", i + 1))?;
     }
-    let live = || metrics.iter().filter(|m| !m.stuck);
+    // Minima over the live candidates; over all of them when every one is stuck, so that
+    // the goodness values stay finite (the totals are None either way).
+    let any_live = metrics.iter().any(|m| !m.stuck);
+    let live = || metrics.iter().filter(move |m| !m.stuck || !any_live);
     let min = |f: fn(&Metrics) -> f64| live().map(f).fold(f64::INFINITY, f64::min);
     let (s0, e0, p0) = (min(|m| m.slip), min(|m| m.egp_pa), min(|m| m.power_w));
     Ok(metrics

@@ -181,6 +181,10 @@ impl CandidateSimulator for SteadyStateSimulator {
         })
     }
 
+    fn name(&self) -> &'static str {
+        "steady"
+    }
+
     fn width_for(&self, radius_m: f64) -> Result<f64> {
         positive(
             "candidate width (width_sum_m − radius)",
