@@ -1,5 +1,6 @@
 //! Terramechanics and drive physics: soil, wheel–soil contact, closed-form metrics, motor.
 
+pub mod bekker;
 pub mod contact;
 pub mod motor;
 pub mod quadrature;
