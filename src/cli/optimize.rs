@@ -44,10 +44,9 @@ struct Report<'a> {
 
 /// Runs `optimize`.
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let scenario = Scenario::resolve(&args.scenario)
-        .with_context(|| format!("scenario '{}'", args.scenario))?;
-    let opt = design::optimize(&scenario)
-        .with_context(|| format!("optimising scenario '{}'", scenario.spec.name))?;
+    // The library errors already name the file, line and field; flatten them to one line.
+    let scenario = Scenario::resolve(&args.scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let opt = design::optimize(&scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
     let plots = match &args.plot {
         Some(dir) => write_plots(dir, &scenario, &opt)?,
         None => Vec::new(),
