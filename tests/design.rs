@@ -389,3 +389,35 @@ fn scenario_with_no_feasible_design_is_an_error() {
     .to_string();
     assert!(e.contains("max_length_m"), "{e}");
 }
+
+/// Without step or obstacle the wheel-spacing rule alone still sets r = L/8.
+#[test]
+fn scenario_without_obstacles_still_optimises() {
+    let text = urc_text()
+        .replace("step_height_m: 0.3", "step_height_m: 0.0")
+        .replace("obstacle_height_m: 0.3", "obstacle_height_m: 0.0")
+        .replace("obstacle_width_m: 0.1", "obstacle_width_m: 0.0");
+    let o = design::optimize(&parse(&text).unwrap()).unwrap();
+    assert!((o.design.radius_m - 0.15).abs() < 1e-6, "{o:?}");
+    assert!((o.design.yb_min_step_m - 0.15).abs() < 1e-12, "{o:?}");
+}
+
+/// A soil path inside a scenario file is resolved relative to that file.
+#[test]
+fn soil_path_is_relative_to_the_scenario_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let soil = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("config/soils/mars_simulant.yaml"),
+    )
+    .unwrap()
+    .replace("name: mars_simulant", "name: my_regolith");
+    std::fs::write(dir.path().join("regolith.yaml"), soil).unwrap();
+    let path = dir.path().join("scenario.yaml");
+    std::fs::write(
+        &path,
+        urc_text().replace("soil: mars_simulant", "soil: regolith.yaml"),
+    )
+    .unwrap();
+    let s = Scenario::from_file(&path).unwrap();
+    assert_eq!(s.soil.name, "my_regolith");
+}

@@ -168,7 +168,8 @@ pub fn step_edge_offset(radius_m: f64, step_height_m: f64) -> (f64, f64) {
 ///   yb > r + a(cy·d − cx·h)/(cx·d + cy·h),
 /// which with cx = r, cy = h − r is the printed (3.1) after its typesetting damage
 /// (numerator r²d + rh² − r²h + a·h·d − a·r·d − a·r·h over r·d + h² − r·h). B–P2 gives a
-/// second linear bound in e, taken with the first. Err when the bogie cannot span the step.
+/// second linear bound in e, taken with the first. Err when the bogie cannot span the step;
+/// h ≤ 0 (no step) gives yb_min = r.
 pub fn step_pivot_height_min(
     radius_m: f64,
     x2_m: f64,
@@ -176,6 +177,10 @@ pub fn step_pivot_height_min(
     step_height_m: f64,
 ) -> Result<f64> {
     let (r, x2, a, h) = (radius_m, x2_m, rear_to_pivot_m, step_height_m);
+    if h <= 0.0 {
+        // No step: nothing for the links to clear.
+        return Ok(r);
+    }
     let (cx, cy) = step_edge_offset(r, h);
     let d2 = x2 * x2 - h * h;
     if d2.is_nan() || d2 <= cx * cx {
