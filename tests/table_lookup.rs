@@ -117,7 +117,7 @@ fn lookup_takes_the_nearest_grid_point_and_holds_between_points() {
         "dry_sand/slope:20"
     );
     // Outside the grid (beyond half a spacing past 20°) and unknown soils are misses.
-    assert!(matches!(cell_of("dry_sand", 26.0, 0.0, None), Err(_)));
+    assert!(cell_of("dry_sand", 26.0, 0.0, None).is_err());
     assert!(matches!(
         t.lookup(
             &Query {
