@@ -43,12 +43,13 @@ pub struct ContactAngles {
 
 impl ContactAngles {
     /// Angles for entry angle θf on undisturbed level soil: θr from λ (4.8, erratum: negative)
-    /// and θm from a0, a1 and slip (4.10).
+    /// and θm from a0, a1 and slip (4.10), held inside [θr, θf] (a0 + a1·s may leave [0, 1]).
     pub fn from_entry(soil: &Soil, entry_rad: f64, slip: f64) -> ContactAngles {
         ContactAngles {
             entry_rad,
             exit_rad: exit_angle(soil.lambda, entry_rad),
-            max_stress_rad: max_stress_angle(soil, entry_rad, slip),
+            max_stress_rad: max_stress_angle(soil, entry_rad, slip)
+                .clamp(exit_angle(soil.lambda, entry_rad), entry_rad),
         }
     }
 
@@ -114,7 +115,8 @@ pub fn slip_ratio(rim_speed_mps: f64, ground_speed_mps: f64) -> f64 {
 }
 
 /// Per-evaluation constants of the stress model.
-struct StressModel {
+pub(crate) struct StressModel {
+    k: f64,
     k_rn: f64,
     cos_f: f64,
     sin_f: f64,
@@ -122,13 +124,25 @@ struct StressModel {
     c: f64,
     tan_phi: f64,
     r_over_k: f64,
+    shear_modulus_m: f64,
     slip: f64,
     a: ContactAngles,
 }
 
 impl StressModel {
-    fn new(soil: &Soil, radius_m: f64, width_m: f64, a: ContactAngles, slip: f64) -> Self {
+    pub(crate) fn new(
+        soil: &Soil,
+        radius_m: f64,
+        width_m: f64,
+        a: ContactAngles,
+        slip: f64,
+    ) -> Self {
+        let a = ContactAngles {
+            max_stress_rad: a.max_stress_rad.max(a.exit_rad).min(a.entry_rad),
+            ..a
+        };
         StressModel {
+            k: soil.k_eq(width_m),
             k_rn: soil.k_eq(width_m) * radius_m.powf(soil.n),
             cos_f: a.entry_rad.cos(),
             sin_f: a.entry_rad.sin(),
@@ -136,6 +150,7 @@ impl StressModel {
             c: soil.cohesion_pa,
             tan_phi: soil.friction_angle_rad().tan(),
             r_over_k: radius_m / soil.shear_modulus_m,
+            shear_modulus_m: soil.shear_modulus_m,
             slip,
             a,
         }
@@ -144,6 +159,23 @@ impl StressModel {
     /// Normal stress σ(θ) (4.9): front region θm ≤ θ ≤ θf, and the rear region mapped onto it.
     #[inline]
     fn sigma(&self, theta: f64) -> f64 {
+        self.k_rn * self.sinkage_shape(theta)
+    }
+
+    /// σ(θ) / r^n: the soil modulus times the bracket of (4.9)/(4.19) raised to n.
+    #[inline]
+    pub(crate) fn sigma_per_radius_pow_n(&self, theta: f64) -> f64 {
+        self.k * self.sinkage_shape(theta)
+    }
+
+    /// Sinkage exponent n.
+    pub(crate) fn n(&self) -> f64 {
+        self.n
+    }
+
+    /// [cos θ* − cos θf]^n of (4.9), θ* the angle mapped into the front region.
+    #[inline]
+    fn sinkage_shape(&self, theta: f64) -> f64 {
         let a = &self.a;
         let equivalent = if theta >= a.max_stress_rad || a.max_stress_rad <= a.exit_rad {
             theta
@@ -154,7 +186,7 @@ impl StressModel {
         };
         let base = equivalent.cos() - self.cos_f;
         if base > 0.0 {
-            self.k_rn * base.powf(self.n)
+            base.powf(self.n)
         } else {
             0.0
         }
@@ -165,9 +197,25 @@ impl StressModel {
     /// Mohr–Coulomb limit.
     #[inline]
     fn tau(&self, theta: f64, sin_t: f64, sigma: f64) -> f64 {
+        self.tau_with(theta, sin_t, sigma, self.r_over_k)
+    }
+
+    /// τ(θ) with the rim radius r(θ) of a deformed wheel in the Janosi exponent (4.20).
+    #[inline]
+    pub(crate) fn tau_at_radius(&self, theta: f64, sin_t: f64, sigma: f64, radius_m: f64) -> f64 {
+        self.tau_with(theta, sin_t, sigma, radius_m / self.shear_modulus_m)
+    }
+
+    #[inline]
+    fn tau_with(&self, theta: f64, sin_t: f64, sigma: f64, r_over_k: f64) -> f64 {
         let j = self.a.entry_rad - theta - (1.0 - self.slip) * (self.sin_f - sin_t);
         let limit = self.c + sigma * self.tan_phi;
-        limit * (1.0 - (-self.r_over_k * j.abs()).exp()).copysign(j)
+        limit * (1.0 - (-r_over_k * j.abs()).exp()).copysign(j)
+    }
+
+    /// The contact angles in use (θm held inside [θr, θf]).
+    pub(crate) fn angles(&self) -> ContactAngles {
+        self.a
     }
 }
 
@@ -291,21 +339,91 @@ pub fn rigid_equilibrium(
     })
 }
 
+/// Smallest angle the solvers search, rad.
+const MIN_ANGLE_RAD: f64 = 1e-9;
+
+/// Tolerance on ln θ of the angle solvers: a relative angle error of 1e-9, so the load is met
+/// to about (2n + 1)·1e-9 relatively, far inside the 1e-6 the tests demand.
+const LN_ANGLE_TOL: f64 = 1e-9;
+
+/// Largest |ln Fz − ln W| accepted at the solver's answer (relative load error 1e-6).
+const LN_LOAD_ACCEPT: f64 = 1e-6;
+
+/// ln Fz(e^u) − ln W as an argmin cost. A failed load model (an elastic rim deflected past
+/// its limit, which happens only at loads far above the target) counts as "more than enough".
+struct LogLoadResidual<F> {
+    load: F,
+    ln_target: f64,
+}
+
+/// Residual standing in for a load model that failed at this angle.
+const OVERLOAD_RESIDUAL: f64 = 1e3;
+
+impl<F: Fn(f64) -> Result<f64>> argmin::core::CostFunction for LogLoadResidual<F> {
+    type Param = f64;
+    type Output = f64;
+    fn cost(&self, u: &f64) -> std::result::Result<f64, argmin::core::Error> {
+        Ok(match (self.load)(u.exp()) {
+            // Fz ≤ 0 (possible at tiny angles with strong cohesion) counts as "too little".
+            Ok(fz) if !fz.is_nan() => fz.max(f64::MIN_POSITIVE).ln() - self.ln_target,
+            _ => OVERLOAD_RESIDUAL,
+        })
+    }
+}
+
 /// Finds θ in (0, MAX_ENTRY_RAD] with `load(θ) = target`, `load` rising from 0.
+///
+/// Brent's method (argmin) on u = ln θ with residual ln load − ln target: the load grows
+/// roughly like θ^(2n+1), so the residual is nearly linear in u and Brent's interpolation
+/// lands in a few evaluations, where the bisection-like start on θ itself needed about twenty.
 fn solve_angle(target: f64, what: &str, load: impl Fn(f64) -> f64) -> Result<f64> {
-    let hi_load = load(MAX_ENTRY_RAD);
-    if !hi_load.is_finite() || hi_load < target {
+    solve_angle_fallible(target, what, |t| Ok(load(t)))
+}
+
+/// [`solve_angle`] for a load model that can fail (the elastic rim solve).
+pub(crate) fn solve_angle_fallible(
+    target: f64,
+    what: &str,
+    load: impl Fn(f64) -> Result<f64>,
+) -> Result<f64> {
+    use argmin::core::{CostFunction, Executor, State};
+    if let Ok(hi_load) = load(MAX_ENTRY_RAD) {
+        if hi_load.is_nan() || hi_load < target {
+            return Err(Error::NoSolution(format!(
+                "{what}: the soil cannot carry {target:.1} N on this wheel (at most \
+                 {hi_load:.1} N before the entry angle reaches {:.0}°; the wheel would be buried)",
+                MAX_ENTRY_RAD.to_degrees()
+            )));
+        }
+    }
+    let (lo, hi) = (MIN_ANGLE_RAD.ln(), MAX_ENTRY_RAD.ln());
+    load(MIN_ANGLE_RAD)?;
+    let residual = LogLoadResidual {
+        load,
+        ln_target: target.ln(),
+    };
+    if residual.cost(&lo).map_or(true, |r| r >= 0.0) {
         return Err(Error::NoSolution(format!(
-            "{what}: the soil cannot carry {target:.1} N on this wheel (at most {hi_load:.1} N \
-             before the entry angle reaches {:.0}°; the wheel would be buried)",
-            MAX_ENTRY_RAD.to_degrees()
+            "{what}: {target:.3e} N is too small a load to resolve a contact angle"
         )));
     }
-    let lo = 1e-9;
-    let mut conv = roots::SimpleConvergency {
-        eps: 1e-10,
-        max_iter: 100,
-    };
-    roots::find_root_brent(lo, MAX_ENTRY_RAD, |t| load(t) - target, &mut conv)
-        .map_err(|e| Error::NoSolution(format!("{what} for {target:.1} N: {e:?}")))
+    let solver = argmin::solver::brent::BrentRoot::new(lo, hi, LN_ANGLE_TOL);
+    let outcome = Executor::new(residual, solver)
+        .configure(|s| s.max_iters(200))
+        .timer(false)
+        .run();
+    match outcome {
+        Ok(res) => {
+            // |ln Fz − ln W| at the answer; a jump over the target (failed model) stays large.
+            let miss = res.state.get_best_cost();
+            match res.state.get_best_param() {
+                Some(u) if u.is_finite() && miss <= LN_LOAD_ACCEPT => Ok(u.exp()),
+                _ => Err(Error::NoSolution(format!(
+                    "{what} for {target:.1} N: no angle carries the load (the load model \
+                     fails or jumps near it, e.g. an elastic rim too soft; residual {miss:.1e})"
+                ))),
+            }
+        }
+        Err(e) => Err(Error::NoSolution(format!("{what} for {target:.1} N: {e}"))),
+    }
 }

@@ -1,10 +1,12 @@
 //! Terramechanics and drive physics: soil, wheel–soil contact, closed-form metrics, motor.
 
 pub mod contact;
+pub mod elastic;
 pub mod motor;
 pub mod quadrature;
 pub mod soil;
 
 pub use contact::{ContactAngles, Equilibrium, Wheel, WheelForces};
+pub use elastic::WheelModel;
 pub use motor::{Motor, MotorLaw};
 pub use soil::Soil;
