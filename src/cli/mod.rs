@@ -24,7 +24,7 @@ pub enum Command {
     /// List the built-in soils with their parameters and units.
     Soils(soils::Args),
     /// Single-wheel test rig: sinkage, contact angles, drawbar pull, torque at a load and slip.
-    Wheel(wheel::Args),
+    Wheel(Box<wheel::Args>),
     /// Rocker-bogie design optimisation (thesis chapter 3).
     Optimize(optimize::Args),
     /// Inspect rosbag2 MCAP bags.
