@@ -3,7 +3,7 @@
 
 use wheel_reconfig::physics::contact::{
     exit_angle, rigid_equilibrium, rigid_forces, shear_stress, sinkage_from_entry,
-    static_contact_angle, static_load, ContactAngles, Wheel,
+    static_contact_angle, ContactAngles, Wheel,
 };
 use wheel_reconfig::physics::Soil;
 
@@ -68,7 +68,7 @@ fn reference_forces(soil: &Soil, w: &Wheel, a: &ContactAngles, s: f64) -> [f64; 
         let m1 = 0.5 * (tr + tm);
         let m2 = 0.5 * (tm + tf);
         // σ vanishes at θr (rear mapping reaches θf there) and at θf.
-        out[k] = simpson_to_end(m1, tr, 4000, g) * -1.0
+        out[k] = -simpson_to_end(m1, tr, 4000, g)
             + simpson(m1, tm, 4000, g)
             + simpson(tm, m2, 4000, g)
             + simpson_to_end(m2, tf, 4000, g);
