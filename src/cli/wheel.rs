@@ -70,7 +70,8 @@ pub struct Args {
     /// Slip ratio (4.1), -1 to 1.
     #[arg(long, default_value_t = 0.2, allow_hyphen_values = true)]
     pub slip: f64,
-    /// Sweep slip FROM:TO:STEP instead of one --slip (no value: -0.5:0.9:0.05).
+    /// Sweep slip FROM:TO:STEP instead of one --slip; `default` (or no value, when --sweep
+    /// comes last) is -0.5:0.9:0.05.
     #[arg(long, num_args = 0..=1, default_missing_value = DEFAULT_SWEEP, allow_hyphen_values = true)]
     pub sweep: Option<String>,
     /// Contact model.
@@ -176,6 +177,15 @@ pub fn soil_from_args(args: &Args) -> anyhow::Result<Soil> {
 
 /// Slips of `FROM:TO:STEP`.
 pub fn parse_sweep(text: &str) -> anyhow::Result<Vec<f64>> {
+    if text == "default" {
+        return parse_sweep(DEFAULT_SWEEP);
+    }
+    if text.starts_with("--") {
+        anyhow::bail!(
+            "--sweep '{text}': expected FROM:TO:STEP (e.g. {DEFAULT_SWEEP}); for the default \
+             range write `--sweep default` or put --sweep last"
+        );
+    }
     let parts: Vec<&str> = text.split(':').collect();
     let [from, to, step] = parts.as_slice() else {
         anyhow::bail!("--sweep '{text}': expected FROM:TO:STEP, e.g. {DEFAULT_SWEEP}");
