@@ -314,10 +314,10 @@ pub fn equilibrium_with(
 ) -> Result<Equilibrium> {
     positive("wheel load_n", load_n)?;
     in_range("slip", slip, -1.0, 1.0)?;
-    let entry = solve_angle(load_n, "equilibrium entry angle", |t| {
-        forces(t).1.vertical_n
+    let (entry, (angles, f)) = solve_angle_with(load_n, "equilibrium entry angle", |t| {
+        let (a, f) = forces(t);
+        Ok((f.vertical_n, (a, f)))
     })?;
-    let (angles, f) = forces(entry);
     Ok(Equilibrium {
         angles,
         sinkage_m: sinkage_from_entry(radius_m, entry),
@@ -342,88 +342,125 @@ pub fn rigid_equilibrium(
 /// Smallest angle the solvers search, rad.
 const MIN_ANGLE_RAD: f64 = 1e-9;
 
-/// Tolerance on ln θ of the angle solvers: a relative angle error of 1e-9, so the load is met
-/// to about (2n + 1)·1e-9 relatively, far inside the 1e-6 the tests demand.
-const LN_ANGLE_TOL: f64 = 1e-9;
+/// Tolerance on ln θ of the angle solvers: a relative angle error of 1e-8, so the load is met
+/// to about (2n + 1)·1e-8 relatively (Brent's last step is usually far better), inside the
+/// 1e-6 accepted below and mostly below the 12-node quadrature error (~12^(−2(n+1))).
+const LN_ANGLE_TOL: f64 = 1e-8;
 
 /// Largest |ln Fz − ln W| accepted at the solver's answer (relative load error 1e-6).
 const LN_LOAD_ACCEPT: f64 = 1e-6;
 
-/// ln Fz(e^u) − ln W as an argmin cost. A failed load model (an elastic rim deflected past
-/// its limit, which happens only at loads far above the target) counts as "more than enough".
-struct LogLoadResidual<F> {
-    load: F,
-    ln_target: f64,
-}
-
 /// Residual standing in for a load model that failed at this angle.
 const OVERLOAD_RESIDUAL: f64 = 1e3;
 
-impl<F: Fn(f64) -> Result<f64>> argmin::core::CostFunction for LogLoadResidual<F> {
+/// ln Fz(e^u) − ln W as an argmin cost. A failed load model (an elastic rim deflected past
+/// its limit, which happens only at loads far above the target) counts as "more than enough".
+/// The last few evaluations are kept so that the answer's payload is not computed twice.
+struct LogLoadResidual<F, T> {
+    eval: F,
+    ln_target: f64,
+    recent: std::cell::RefCell<Vec<(f64, f64, T)>>,
+}
+
+impl<F, T> LogLoadResidual<F, T> {
+    /// The load and payload cached for angle `theta`.
+    fn cached(&self, theta: f64) -> Option<(f64, T)>
+    where
+        T: Clone,
+    {
+        self.recent
+            .borrow()
+            .iter()
+            .find(|(t, _, _)| *t == theta)
+            .map(|(_, l, p)| (*l, p.clone()))
+    }
+}
+
+impl<F: Fn(f64) -> Result<(f64, T)>, T> argmin::core::CostFunction for LogLoadResidual<F, T> {
     type Param = f64;
     type Output = f64;
     fn cost(&self, u: &f64) -> std::result::Result<f64, argmin::core::Error> {
-        Ok(match (self.load)(u.exp()) {
+        let theta = u.exp();
+        Ok(match (self.eval)(theta) {
             // Fz ≤ 0 (possible at tiny angles with strong cohesion) counts as "too little".
-            Ok(fz) if !fz.is_nan() => fz.max(f64::MIN_POSITIVE).ln() - self.ln_target,
+            Ok((fz, payload)) if !fz.is_nan() => {
+                let mut recent = self.recent.borrow_mut();
+                if recent.len() >= 4 {
+                    recent.remove(0);
+                }
+                recent.push((theta, fz, payload));
+                fz.max(f64::MIN_POSITIVE).ln() - self.ln_target
+            }
             _ => OVERLOAD_RESIDUAL,
         })
     }
 }
 
 /// Finds θ in (0, MAX_ENTRY_RAD] with `load(θ) = target`, `load` rising from 0.
+fn solve_angle(target: f64, what: &str, load: impl Fn(f64) -> f64) -> Result<f64> {
+    solve_angle_with(target, what, |t| Ok((load(t), ()))).map(|(t, _)| t)
+}
+
+/// Finds θ in (0, MAX_ENTRY_RAD] at which `eval(θ) = (load, payload)` carries `target`, and
+/// returns θ with its payload. `eval` may fail (the elastic rim solve).
 ///
 /// Brent's method (argmin) on u = ln θ with residual ln load − ln target: the load grows
 /// roughly like θ^(2n+1), so the residual is nearly linear in u and Brent's interpolation
-/// lands in a few evaluations, where the bisection-like start on θ itself needed about twenty.
-fn solve_angle(target: f64, what: &str, load: impl Fn(f64) -> f64) -> Result<f64> {
-    solve_angle_fallible(target, what, |t| Ok(load(t)))
-}
-
-/// [`solve_angle`] for a load model that can fail (the elastic rim solve).
-pub(crate) fn solve_angle_fallible(
+/// lands in a few evaluations. The previous solver (roots' Brent on θ, eps 1e-10) took about
+/// twenty, as that crate's Brent evaluates the function twice per iteration.
+pub(crate) fn solve_angle_with<T: Clone>(
     target: f64,
     what: &str,
-    load: impl Fn(f64) -> Result<f64>,
-) -> Result<f64> {
-    use argmin::core::{CostFunction, Executor, State};
-    if let Ok(hi_load) = load(MAX_ENTRY_RAD) {
-        if hi_load.is_nan() || hi_load < target {
-            return Err(Error::NoSolution(format!(
-                "{what}: the soil cannot carry {target:.1} N on this wheel (at most \
-                 {hi_load:.1} N before the entry angle reaches {:.0}°; the wheel would be buried)",
-                MAX_ENTRY_RAD.to_degrees()
-            )));
-        }
-    }
+    eval: impl Fn(f64) -> Result<(f64, T)>,
+) -> Result<(f64, T)> {
+    use argmin::core::{Executor, State};
     let (lo, hi) = (MIN_ANGLE_RAD.ln(), MAX_ENTRY_RAD.ln());
-    load(MIN_ANGLE_RAD)?;
     let residual = LogLoadResidual {
-        load,
+        eval,
         ln_target: target.ln(),
+        recent: std::cell::RefCell::new(Vec::with_capacity(4)),
     };
-    if residual.cost(&lo).map_or(true, |r| r >= 0.0) {
-        return Err(Error::NoSolution(format!(
-            "{what}: {target:.3e} N is too small a load to resolve a contact angle"
-        )));
-    }
     let solver = argmin::solver::brent::BrentRoot::new(lo, hi, LN_ANGLE_TOL);
     let outcome = Executor::new(residual, solver)
         .configure(|s| s.max_iters(200))
         .timer(false)
         .run();
-    match outcome {
-        Ok(res) => {
-            // |ln Fz − ln W| at the answer; a jump over the target (failed model) stays large.
-            let miss = res.state.get_best_cost();
-            match res.state.get_best_param() {
-                Some(u) if u.is_finite() && miss <= LN_LOAD_ACCEPT => Ok(u.exp()),
-                _ => Err(Error::NoSolution(format!(
-                    "{what} for {target:.1} N: no angle carries the load (the load model \
-                     fails or jumps near it, e.g. an elastic rim too soft; residual {miss:.1e})"
-                ))),
-            }
+    let res = match outcome {
+        Ok(res) => res,
+        Err(e) => return Err(diagnose(target, what, e)),
+    };
+    // |ln Fz − ln W| at the answer; a jump over the target (failed model) stays large.
+    let miss = res.state.get_best_cost();
+    let theta = match res.state.get_best_param() {
+        Some(u) if u.is_finite() && miss <= LN_LOAD_ACCEPT => u.exp(),
+        _ => {
+            return Err(Error::NoSolution(format!(
+                "{what} for {target:.1} N: no angle carries the load (the load model fails or \
+                 jumps near it, e.g. an elastic rim too soft; residual {miss:.1e})"
+            )))
         }
-        Err(e) => Err(Error::NoSolution(format!("{what} for {target:.1} N: {e}"))),
+    };
+    let Some(problem) = res.problem.problem else {
+        return Err(Error::NoSolution(format!(
+            "{what}: the solver lost its model"
+        )));
+    };
+    match problem.cached(theta) {
+        Some((_, payload)) => Ok((theta, payload)),
+        None => (problem.eval)(theta).map(|(_, p)| (theta, p)),
+    }
+}
+
+/// Explains a failed bracket: the wheel is buried, the load is too small, or the model failed.
+fn diagnose(target: f64, what: &str, e: argmin::core::Error) -> Error {
+    let text = e.to_string();
+    if text.contains("sign") {
+        Error::NoSolution(format!(
+            "{what}: the soil cannot carry {target:.1} N on this wheel before the entry angle \
+             reaches {:.0}° (the wheel would be buried), or the load is too small to resolve",
+            MAX_ENTRY_RAD.to_degrees()
+        ))
+    } else {
+        Error::NoSolution(format!("{what} for {target:.1} N: {text}"))
     }
 }

@@ -210,15 +210,12 @@ pub fn elastic_equilibrium(
     positive("rim stiffness_pa_per_m", stiffness_pa_per_m)?;
     positive("wheel load_n", load_n)?;
     in_range("slip", slip, -1.0, 1.0)?;
-    let contact = |t: f64| {
-        let a = ContactAngles::from_entry(soil, t, slip);
-        elastic_contact(soil, wheel, a, slip, stiffness_pa_per_m).map(|c| (a, c))
-    };
-    let entry =
-        super::contact::solve_angle_fallible(load_n, "elastic equilibrium entry angle", |t| {
-            contact(t).map(|(_, c)| c.forces.vertical_n)
+    let (entry, (angles, c)) =
+        super::contact::solve_angle_with(load_n, "elastic equilibrium entry angle", |t| {
+            let a = ContactAngles::from_entry(soil, t, slip);
+            let c = elastic_contact(soil, wheel, a, slip, stiffness_pa_per_m)?;
+            Ok((c.forces.vertical_n, (a, c)))
         })?;
-    let (angles, c) = contact(entry)?;
     Ok(Equilibrium {
         angles,
         sinkage_m: c.radius_at_bottom_m - wheel.radius_m * entry.cos(),
