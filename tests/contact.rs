@@ -3,7 +3,7 @@
 
 use wheel_reconfig::physics::contact::{
     exit_angle, rigid_equilibrium, rigid_forces, shear_stress, sinkage_from_entry,
-    static_contact_angle, ContactAngles, Wheel,
+    static_contact_angle, static_load, ContactAngles, Wheel,
 };
 use wheel_reconfig::physics::Soil;
 
@@ -345,4 +345,22 @@ fn impossible_load_is_an_error_not_a_panic() {
     assert!(rigid_equilibrium(&soil, &w, f64::NAN, 0.2).is_err());
     assert!(rigid_equilibrium(&soil, &w, 100.0, 1.5).is_err());
     assert!(static_contact_angle(&soil, &w, -1.0).is_err());
+}
+
+#[test]
+fn tiny_loads_are_solved_below_the_first_bracket() {
+    // The solver brackets [1e-3 rad, 80°] first; lighter loads need the second bracket.
+    let w = wheel();
+    let soil = Soil::builtin("dry_sand").unwrap();
+    for load in [1e-7, 1e-4, 1e-2] {
+        let eq = rigid_equilibrium(&soil, &w, load, 0.3).unwrap();
+        assert!(
+            (eq.forces.vertical_n - load).abs() <= 1e-6 * load,
+            "{load}: {eq:?}"
+        );
+        let ts = static_contact_angle(&soil, &w, load).unwrap();
+        assert!((static_load(&soil, &w, ts) - load).abs() <= 1e-6 * load);
+    }
+    let eq = rigid_equilibrium(&soil, &w, 1e-7, 0.3).unwrap();
+    assert!(eq.angles.entry_rad < 1e-3, "{eq:?}");
 }

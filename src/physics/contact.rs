@@ -342,10 +342,16 @@ pub fn rigid_equilibrium(
 /// Smallest angle the solvers search, rad.
 const MIN_ANGLE_RAD: f64 = 1e-9;
 
-/// Tolerance on ln θ of the angle solvers: a relative angle error of 1e-8, so the load is met
-/// to about (2n + 1)·1e-8 relatively (Brent's last step is usually far better), inside the
-/// 1e-6 accepted below and mostly below the 12-node quadrature error (~12^(−2(n+1))).
-const LN_ANGLE_TOL: f64 = 1e-8;
+/// Lower end of the solvers' first bracket, rad (0.06°): below it only tiny loads, searched
+/// in a second bracket. Far from 1e-9, the residual stays nearly linear in ln θ.
+const SMALL_ANGLE_RAD: f64 = 1e-3;
+
+/// The angle solvers stop when |ln Fz − ln W| falls below this (relative load error 1e-9),
+/// or when the bracket on ln θ is narrower than [`LN_ANGLE_TOL`].
+const LN_LOAD_TOL: f64 = 1e-9;
+
+/// Bracket width on ln θ at which the solvers stop: a relative angle error of 1e-10.
+const LN_ANGLE_TOL: f64 = 1e-10;
 
 /// Largest |ln Fz − ln W| accepted at the solver's answer (relative load error 1e-6).
 const LN_LOAD_ACCEPT: f64 = 1e-6;
@@ -353,46 +359,18 @@ const LN_LOAD_ACCEPT: f64 = 1e-6;
 /// Residual standing in for a load model that failed at this angle.
 const OVERLOAD_RESIDUAL: f64 = 1e3;
 
-/// ln Fz(e^u) − ln W as an argmin cost. A failed load model (an elastic rim deflected past
-/// its limit, which happens only at loads far above the target) counts as "more than enough".
-/// The last few evaluations are kept so that the answer's payload is not computed twice.
-struct LogLoadResidual<F, T> {
-    eval: F,
-    ln_target: f64,
-    recent: std::cell::RefCell<Vec<(f64, f64, T)>>,
-}
+/// Stopping rule of the angle solvers (for `roots`).
+struct AngleConvergency;
 
-impl<F, T> LogLoadResidual<F, T> {
-    /// The load and payload cached for angle `theta`.
-    fn cached(&self, theta: f64) -> Option<(f64, T)>
-    where
-        T: Clone,
-    {
-        self.recent
-            .borrow()
-            .iter()
-            .find(|(t, _, _)| *t == theta)
-            .map(|(_, l, p)| (*l, p.clone()))
+impl roots::Convergency<f64> for AngleConvergency {
+    fn is_root_found(&mut self, y: f64) -> bool {
+        y.abs() < LN_LOAD_TOL
     }
-}
-
-impl<F: Fn(f64) -> Result<(f64, T)>, T> argmin::core::CostFunction for LogLoadResidual<F, T> {
-    type Param = f64;
-    type Output = f64;
-    fn cost(&self, u: &f64) -> std::result::Result<f64, argmin::core::Error> {
-        let theta = u.exp();
-        Ok(match (self.eval)(theta) {
-            // Fz ≤ 0 (possible at tiny angles with strong cohesion) counts as "too little".
-            Ok((fz, payload)) if !fz.is_nan() => {
-                let mut recent = self.recent.borrow_mut();
-                if recent.len() >= 4 {
-                    recent.remove(0);
-                }
-                recent.push((theta, fz, payload));
-                fz.max(f64::MIN_POSITIVE).ln() - self.ln_target
-            }
-            _ => OVERLOAD_RESIDUAL,
-        })
+    fn is_converged(&mut self, x1: f64, x2: f64) -> bool {
+        (x1 - x2).abs() < LN_ANGLE_TOL
+    }
+    fn is_iteration_limit_reached(&mut self, iter: usize) -> bool {
+        iter > 200
     }
 }
 
@@ -402,65 +380,74 @@ fn solve_angle(target: f64, what: &str, load: impl Fn(f64) -> f64) -> Result<f64
 }
 
 /// Finds θ in (0, MAX_ENTRY_RAD] at which `eval(θ) = (load, payload)` carries `target`, and
-/// returns θ with its payload. `eval` may fail (the elastic rim solve).
+/// returns θ with its payload. `eval` may fail (the elastic rim solve): a failure counts as
+/// "more than enough load", as it happens only far above the target (a rim deflected past its
+/// limit).
 ///
-/// Brent's method (argmin) on u = ln θ with residual ln load − ln target: the load grows
-/// roughly like θ^(2n+1), so the residual is nearly linear in u and Brent's interpolation
-/// lands in a few evaluations. The previous solver (roots' Brent on θ, eps 1e-10) took about
-/// twenty, as that crate's Brent evaluates the function twice per iteration.
-pub(crate) fn solve_angle_with<T: Clone>(
+/// The Illinois variant of regula falsi (`roots`, bracketing, one evaluation per step) on
+/// u = ln θ with residual ln Fz − ln W: the load grows roughly like θ^(2n+1), so the residual
+/// is nearly linear in u and the secant steps land in a few evaluations. The previous solver
+/// (roots' Brent on θ itself, eps 1e-10) needed about twenty, partly because that crate's
+/// Brent evaluates the function twice per iteration.
+pub(crate) fn solve_angle_with<T>(
     target: f64,
     what: &str,
     eval: impl Fn(f64) -> Result<(f64, T)>,
 ) -> Result<(f64, T)> {
-    use argmin::core::{Executor, State};
-    let (lo, hi) = (MIN_ANGLE_RAD.ln(), MAX_ENTRY_RAD.ln());
-    let residual = LogLoadResidual {
-        eval,
-        ln_target: target.ln(),
-        recent: std::cell::RefCell::new(Vec::with_capacity(4)),
+    let ln_target = target.ln();
+    let mut last: Option<(f64, f64, T)> = None;
+    let mut residual = |u: f64| {
+        let theta = u.exp();
+        match eval(theta) {
+            // Fz ≤ 0 (possible at tiny angles with strong cohesion) counts as "too little".
+            Ok((fz, payload)) if !fz.is_nan() => {
+                let r = fz.max(f64::MIN_POSITIVE).ln() - ln_target;
+                last = Some((u, r, payload));
+                r
+            }
+            _ => OVERLOAD_RESIDUAL,
+        }
     };
-    let solver = argmin::solver::brent::BrentRoot::new(lo, hi, LN_ANGLE_TOL);
-    let outcome = Executor::new(residual, solver)
-        .configure(|s| s.max_iters(200))
-        .timer(false)
-        .run();
-    let res = match outcome {
-        Ok(res) => res,
-        Err(e) => return Err(diagnose(target, what, e)),
+    // First bracket [SMALL_ANGLE_RAD, MAX]; only for tiny loads [MIN_ANGLE_RAD, SMALL].
+    let (lo, mid, hi) = (MIN_ANGLE_RAD.ln(), SMALL_ANGLE_RAD.ln(), MAX_ENTRY_RAD.ln());
+    let found = match roots::find_root_regula_falsi(mid, hi, &mut residual, &mut AngleConvergency) {
+        Err(roots::SearchError::NoBracketing) => {
+            roots::find_root_regula_falsi(lo, mid, &mut residual, &mut AngleConvergency)
+        }
+        other => other,
     };
-    // |ln Fz − ln W| at the answer; a jump over the target (failed model) stays large.
-    let miss = res.state.get_best_cost();
-    let theta = match res.state.get_best_param() {
-        Some(u) if u.is_finite() && miss <= LN_LOAD_ACCEPT => u.exp(),
-        _ => {
+    let u = match found {
+        Ok(u) if u.is_finite() => u,
+        Ok(_)
+        | Err(roots::SearchError::NoConvergency)
+        | Err(roots::SearchError::ZeroDerivative) => {
             return Err(Error::NoSolution(format!(
-                "{what} for {target:.1} N: no angle carries the load (the load model fails or \
-                 jumps near it, e.g. an elastic rim too soft; residual {miss:.1e})"
+                "{what} for {target:.1} N: the solver did not converge"
+            )))
+        }
+        Err(roots::SearchError::NoBracketing) => {
+            return Err(Error::NoSolution(format!(
+                "{what}: the soil cannot carry {target:.1} N on this wheel before the entry \
+                 angle reaches {:.0}° (the wheel would be buried), or the load is too small \
+                 to resolve",
+                MAX_ENTRY_RAD.to_degrees()
             )))
         }
     };
-    let Some(problem) = res.problem.problem else {
-        return Err(Error::NoSolution(format!(
-            "{what}: the solver lost its model"
-        )));
+    let theta = u.exp();
+    let (miss, payload) = match last {
+        Some((lu, r, p)) if lu == u => (r.abs(), Ok(p)),
+        _ => match eval(theta) {
+            Ok((fz, p)) => ((fz.max(f64::MIN_POSITIVE).ln() - ln_target).abs(), Ok(p)),
+            Err(e) => (f64::INFINITY, Err(e)),
+        },
     };
-    match problem.cached(theta) {
-        Some((_, payload)) => Ok((theta, payload)),
-        None => (problem.eval)(theta).map(|(_, p)| (theta, p)),
+    // A jump over the target (the model failing right above it) leaves a large residual.
+    if miss.is_nan() || miss > LN_LOAD_ACCEPT {
+        return Err(Error::NoSolution(format!(
+            "{what} for {target:.1} N: no angle carries the load (the load model fails or jumps \
+             near it, e.g. an elastic rim too soft; residual {miss:.1e})"
+        )));
     }
-}
-
-/// Explains a failed bracket: the wheel is buried, the load is too small, or the model failed.
-fn diagnose(target: f64, what: &str, e: argmin::core::Error) -> Error {
-    let text = e.to_string();
-    if text.contains("sign") {
-        Error::NoSolution(format!(
-            "{what}: the soil cannot carry {target:.1} N on this wheel before the entry angle \
-             reaches {:.0}° (the wheel would be buried), or the load is too small to resolve",
-            MAX_ENTRY_RAD.to_degrees()
-        ))
-    } else {
-        Error::NoSolution(format!("{what} for {target:.1} N: {text}"))
-    }
+    payload.map(|p| (theta, p))
 }
