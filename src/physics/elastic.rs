@@ -142,6 +142,7 @@ pub fn elastic_contact(
     let mut rim = Vec::with_capacity((nodes.len() + 1) * SUB_STEPS + 1);
     rim.push((a.entry_rad, r0));
     let (mut theta_prev, mut r_prev) = (a.entry_rad, r0);
+    let (mut r_before, mut h_before) = (r0, 1.0);
     let mut bottom = None;
     let (mut fx, mut fz, mut t) = (0.0, 0.0, 0.0);
     let targets = nodes
@@ -156,7 +157,10 @@ pub fn elastic_contact(
         let start = theta_prev;
         for k in 1..=SUB_STEPS {
             let theta = start - span * k as f64 / SUB_STEPS as f64;
-            let r = rim_node.solve(theta, theta_prev, r_prev)?;
+            // First bracket step: the last step's change of r, scaled to this step.
+            let hint = (r_prev - r_before) * (theta_prev - theta) / h_before;
+            let r = rim_node.solve(theta, theta_prev, r_prev, hint.abs())?;
+            (r_before, h_before) = (r_prev, theta_prev - theta);
             if bottom.is_none() && theta <= 0.0 {
                 let f = theta_prev / (theta_prev - theta);
                 bottom = Some(r_prev + f * (r - r_prev));
@@ -251,7 +255,7 @@ impl RimNode<'_> {
 
     /// r(θ): Newton's method from the previous node's radius, safeguarded by bisection
     /// inside a bracket [(1 − MAX_DEFLECTION)·r0, r_prev] or [r_prev, 1.5·r0].
-    fn solve(&self, theta: f64, theta_prev: f64, r_prev: f64) -> Result<f64> {
+    fn solve(&self, theta: f64, theta_prev: f64, r_prev: f64, hint: f64) -> Result<f64> {
         let h = theta_prev - theta;
         let sin_t = theta.sin();
         let g = |r: f64| self.residual(theta, sin_t, h, r_prev, r);
@@ -271,7 +275,7 @@ impl RimNode<'_> {
             1.5 * self.r0
         };
         let mut near = r_prev;
-        let mut step = 1e-7 * self.r0;
+        let mut step = (1.5 * hint).max(1e-7 * self.r0);
         let mut bracketed = false;
         let (mut lo, mut hi) = (r_prev, r_prev);
         while (limit - near) * dir > 0.0 {
