@@ -174,6 +174,26 @@ fn elastic_model_reports_its_stiffness_and_sinks_less() {
     assert_eq!(v["model"]["stiffness_pa_per_m"], 1e8);
     let s = |v: &Value| v["points"][0]["sinkage_m"].as_f64().unwrap();
     assert!(s(&v) < s(&rigid));
+    assert!(rigid["points"][0]["max_rim_deflection_m"].is_null());
+    // (4.18): h = r(0) − r0 cos θf, and r(0) ≥ r0 − δmax.
+    let p = &v["points"][0];
+    let defl = p["max_rim_deflection_m"].as_f64().unwrap();
+    let entry = p["entry_angle_deg"].as_f64().unwrap().to_radians();
+    assert!(defl > 0.0 && s(&v) >= 0.15 * (1.0 - entry.cos()) - defl - 1e-12);
+    assert_eq!(v["warnings"].as_array().unwrap().len(), 0);
+    // A soft rim on firm loam: the deflection exceeds the sinkage, which is flagged.
+    let soft = json(&[
+        "wheel",
+        "--soil",
+        "sandy_loam",
+        "--model",
+        "elastic",
+        "--stiffness",
+        "3e6",
+        "--json",
+    ]);
+    assert!(s(&soft) < 0.0);
+    assert_eq!(soft["warnings"].as_array().unwrap().len(), 1);
 }
 
 #[test]

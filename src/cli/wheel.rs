@@ -9,6 +9,7 @@ use super::output::{print_json, print_table};
 use super::soils::SoilRow;
 use crate::error::{in_range, non_negative, positive};
 use crate::physics::contact::{sinkage_from_entry, static_contact_angle};
+use crate::physics::elastic::elastic_contact;
 use crate::physics::{Soil, Wheel, WheelModel};
 use crate::plot::{panels, Panel, Series};
 
@@ -99,6 +100,8 @@ pub struct Point {
     pub drawbar_pull_n: f64,
     pub vertical_n: f64,
     pub torque_nm: f64,
+    /// Elastic model only: largest rim deflection r0 − r(θ) (4.17), m.
+    pub max_rim_deflection_m: Option<f64>,
 }
 
 /// The report of `wheel`.
@@ -114,6 +117,8 @@ pub struct Report {
     /// Static sinkage (4.6), m.
     pub static_sinkage_m: f64,
     pub points: Vec<Point>,
+    /// Points where the model is outside its range (e.g. negative elastic sinkage).
+    pub warnings: Vec<String>,
 }
 
 /// The soil of `--soil` with the overrides applied; each override is checked under its
@@ -240,6 +245,14 @@ pub fn report(args: &Args) -> anyhow::Result<Report> {
             let eq = model
                 .equilibrium(&soil, &wheel, args.load, slip)
                 .with_context(|| format!("at slip {slip}"))?;
+            let max_rim_deflection_m = match model {
+                WheelModel::Rigid => None,
+                WheelModel::Elastic { stiffness_pa_per_m } => Some(
+                    elastic_contact(&soil, &wheel, eq.angles, slip, stiffness_pa_per_m)
+                        .with_context(|| format!("at slip {slip}"))?
+                        .max_deflection_m,
+                ),
+            };
             Ok(Point {
                 slip,
                 sinkage_m: eq.sinkage_m,
@@ -249,10 +262,24 @@ pub fn report(args: &Args) -> anyhow::Result<Report> {
                 drawbar_pull_n: eq.forces.drawbar_pull_n,
                 vertical_n: eq.forces.vertical_n,
                 torque_nm: eq.forces.torque_nm,
+                max_rim_deflection_m,
             })
         })
         .collect::<anyhow::Result<Vec<_>>>()?;
+    let warnings = points
+        .iter()
+        .filter(|p| p.sinkage_m < 0.0)
+        .map(|p| {
+            format!(
+                "slip {}: the rim deflects more under the axle than the soil sinks ((4.18) gives \
+                 {:.2} mm); the elastic model is outside its range, raise --stiffness",
+                p.slip,
+                p.sinkage_m * 1e3
+            )
+        })
+        .collect();
     Ok(Report {
+        warnings,
         static_contact_angle_deg: theta_s.to_degrees(),
         static_sinkage_m: sinkage_from_entry(wheel.radius_m, theta_s),
         soil: SoilRow::from(&soil),
@@ -349,5 +376,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         })
         .collect();
     print_table(&header, &rows);
+    for w in &rep.warnings {
+        println!("note: {w}");
+    }
     Ok(())
 }
