@@ -21,6 +21,12 @@
 //! of the rigid model (with sub-steps between them), so the resultants (4.21–4.23) use the
 //! same quadrature as [`rigid_forces`] and tend to it exactly as k_w → ∞. (4.21–4.23) are
 //! used as printed: the stresses are resolved with θ, not α, and the arc element is r(θ)dθ.
+//!
+//! Range. (4.19) takes the soil's sinkage at θ as r(θ)(cos θ − cos θf), not as the rim's
+//! depth below the surface r(θ)cos θ − r0 cos θf, so nothing keeps the deflection under the
+//! axle below the sinkage: for soft rims on firm soil (4.18) turns negative and, once the
+//! deflection is comparable to the patch length, the rim solve can jump between branches.
+//! Such results are outside the model's range; callers should flag h < 0.
 
 use serde::Serialize;
 
