@@ -43,12 +43,13 @@ pub struct ContactAngles {
 
 impl ContactAngles {
     /// Angles for entry angle θf on undisturbed level soil: θr from λ (4.8, erratum: negative)
-    /// and θm from a0, a1 and slip (4.10).
+    /// and θm from a0, a1 and slip (4.10), held inside [θr, θf] (a0 + a1·s may leave [0, 1]).
     pub fn from_entry(soil: &Soil, entry_rad: f64, slip: f64) -> ContactAngles {
         ContactAngles {
             entry_rad,
             exit_rad: exit_angle(soil.lambda, entry_rad),
-            max_stress_rad: max_stress_angle(soil, entry_rad, slip),
+            max_stress_rad: max_stress_angle(soil, entry_rad, slip)
+                .clamp(exit_angle(soil.lambda, entry_rad), entry_rad),
         }
     }
 
@@ -114,7 +115,8 @@ pub fn slip_ratio(rim_speed_mps: f64, ground_speed_mps: f64) -> f64 {
 }
 
 /// Per-evaluation constants of the stress model.
-struct StressModel {
+pub(crate) struct StressModel {
+    k: f64,
     k_rn: f64,
     cos_f: f64,
     sin_f: f64,
@@ -122,13 +124,25 @@ struct StressModel {
     c: f64,
     tan_phi: f64,
     r_over_k: f64,
+    shear_modulus_m: f64,
     slip: f64,
     a: ContactAngles,
 }
 
 impl StressModel {
-    fn new(soil: &Soil, radius_m: f64, width_m: f64, a: ContactAngles, slip: f64) -> Self {
+    pub(crate) fn new(
+        soil: &Soil,
+        radius_m: f64,
+        width_m: f64,
+        a: ContactAngles,
+        slip: f64,
+    ) -> Self {
+        let a = ContactAngles {
+            max_stress_rad: a.max_stress_rad.max(a.exit_rad).min(a.entry_rad),
+            ..a
+        };
         StressModel {
+            k: soil.k_eq(width_m),
             k_rn: soil.k_eq(width_m) * radius_m.powf(soil.n),
             cos_f: a.entry_rad.cos(),
             sin_f: a.entry_rad.sin(),
@@ -136,6 +150,7 @@ impl StressModel {
             c: soil.cohesion_pa,
             tan_phi: soil.friction_angle_rad().tan(),
             r_over_k: radius_m / soil.shear_modulus_m,
+            shear_modulus_m: soil.shear_modulus_m,
             slip,
             a,
         }
@@ -144,6 +159,23 @@ impl StressModel {
     /// Normal stress σ(θ) (4.9): front region θm ≤ θ ≤ θf, and the rear region mapped onto it.
     #[inline]
     fn sigma(&self, theta: f64) -> f64 {
+        self.k_rn * self.sinkage_shape(theta)
+    }
+
+    /// σ(θ) / r^n: the soil modulus times the bracket of (4.9)/(4.19) raised to n.
+    #[inline]
+    pub(crate) fn sigma_per_radius_pow_n(&self, theta: f64) -> f64 {
+        self.k * self.sinkage_shape(theta)
+    }
+
+    /// Sinkage exponent n.
+    pub(crate) fn n(&self) -> f64 {
+        self.n
+    }
+
+    /// [cos θ* − cos θf]^n of (4.9), θ* the angle mapped into the front region.
+    #[inline]
+    fn sinkage_shape(&self, theta: f64) -> f64 {
         let a = &self.a;
         let equivalent = if theta >= a.max_stress_rad || a.max_stress_rad <= a.exit_rad {
             theta
@@ -154,7 +186,7 @@ impl StressModel {
         };
         let base = equivalent.cos() - self.cos_f;
         if base > 0.0 {
-            self.k_rn * base.powf(self.n)
+            base.powf(self.n)
         } else {
             0.0
         }
@@ -165,9 +197,25 @@ impl StressModel {
     /// Mohr–Coulomb limit.
     #[inline]
     fn tau(&self, theta: f64, sin_t: f64, sigma: f64) -> f64 {
+        self.tau_with(theta, sin_t, sigma, self.r_over_k)
+    }
+
+    /// τ(θ) with the rim radius r(θ) of a deformed wheel in the Janosi exponent (4.20).
+    #[inline]
+    pub(crate) fn tau_at_radius(&self, theta: f64, sin_t: f64, sigma: f64, radius_m: f64) -> f64 {
+        self.tau_with(theta, sin_t, sigma, radius_m / self.shear_modulus_m)
+    }
+
+    #[inline]
+    fn tau_with(&self, theta: f64, sin_t: f64, sigma: f64, r_over_k: f64) -> f64 {
         let j = self.a.entry_rad - theta - (1.0 - self.slip) * (self.sin_f - sin_t);
         let limit = self.c + sigma * self.tan_phi;
-        limit * (1.0 - (-self.r_over_k * j.abs()).exp()).copysign(j)
+        limit * (1.0 - (-r_over_k * j.abs()).exp()).copysign(j)
+    }
+
+    /// The contact angles in use (θm held inside [θr, θf]).
+    pub(crate) fn angles(&self) -> ContactAngles {
+        self.a
     }
 }
 
@@ -266,10 +314,10 @@ pub fn equilibrium_with(
 ) -> Result<Equilibrium> {
     positive("wheel load_n", load_n)?;
     in_range("slip", slip, -1.0, 1.0)?;
-    let entry = solve_angle(load_n, "equilibrium entry angle", |t| {
-        forces(t).1.vertical_n
+    let (entry, (angles, f)) = solve_angle_with(load_n, "equilibrium entry angle", |t| {
+        let (a, f) = forces(t);
+        Ok((f.vertical_n, (a, f)))
     })?;
-    let (angles, f) = forces(entry);
     Ok(Equilibrium {
         angles,
         sinkage_m: sinkage_from_entry(radius_m, entry),
@@ -291,21 +339,115 @@ pub fn rigid_equilibrium(
     })
 }
 
+/// Smallest angle the solvers search, rad.
+const MIN_ANGLE_RAD: f64 = 1e-9;
+
+/// Lower end of the solvers' first bracket, rad (0.06°): below it only tiny loads, searched
+/// in a second bracket. Far from 1e-9, the residual stays nearly linear in ln θ.
+const SMALL_ANGLE_RAD: f64 = 1e-3;
+
+/// The angle solvers stop when |ln Fz − ln W| falls below this (relative load error 1e-9),
+/// or when the bracket on ln θ is narrower than [`LN_ANGLE_TOL`].
+const LN_LOAD_TOL: f64 = 1e-9;
+
+/// Bracket width on ln θ at which the solvers stop: a relative angle error of 1e-10.
+const LN_ANGLE_TOL: f64 = 1e-10;
+
+/// Largest |ln Fz − ln W| accepted at the solver's answer (relative load error 1e-6).
+const LN_LOAD_ACCEPT: f64 = 1e-6;
+
+/// Residual standing in for a load model that failed at this angle.
+const OVERLOAD_RESIDUAL: f64 = 1e3;
+
+/// Stopping rule of the angle solvers (for `roots`).
+struct AngleConvergency;
+
+impl roots::Convergency<f64> for AngleConvergency {
+    fn is_root_found(&mut self, y: f64) -> bool {
+        y.abs() < LN_LOAD_TOL
+    }
+    fn is_converged(&mut self, x1: f64, x2: f64) -> bool {
+        (x1 - x2).abs() < LN_ANGLE_TOL
+    }
+    fn is_iteration_limit_reached(&mut self, iter: usize) -> bool {
+        iter > 200
+    }
+}
+
 /// Finds θ in (0, MAX_ENTRY_RAD] with `load(θ) = target`, `load` rising from 0.
 fn solve_angle(target: f64, what: &str, load: impl Fn(f64) -> f64) -> Result<f64> {
-    let hi_load = load(MAX_ENTRY_RAD);
-    if !hi_load.is_finite() || hi_load < target {
+    solve_angle_with(target, what, |t| Ok((load(t), ()))).map(|(t, _)| t)
+}
+
+/// Finds θ in (0, MAX_ENTRY_RAD] at which `eval(θ) = (load, payload)` carries `target`, and
+/// returns θ with its payload. `eval` may fail (the elastic rim solve): a failure counts as
+/// "more than enough load", as it happens only far above the target (a rim deflected past its
+/// limit).
+///
+/// The Illinois variant of regula falsi (`roots`, bracketing, one evaluation per step) on
+/// u = ln θ with residual ln Fz − ln W: the load grows roughly like θ^(2n+1), so the residual
+/// is nearly linear in u and the secant steps land in a few evaluations. The previous solver
+/// (roots' Brent on θ itself, eps 1e-10) needed about twenty, partly because that crate's
+/// Brent evaluates the function twice per iteration.
+pub(crate) fn solve_angle_with<T>(
+    target: f64,
+    what: &str,
+    eval: impl Fn(f64) -> Result<(f64, T)>,
+) -> Result<(f64, T)> {
+    let ln_target = target.ln();
+    let mut last: Option<(f64, f64, T)> = None;
+    let mut residual = |u: f64| {
+        let theta = u.exp();
+        match eval(theta) {
+            // Fz ≤ 0 (possible at tiny angles with strong cohesion) counts as "too little".
+            Ok((fz, payload)) if !fz.is_nan() => {
+                let r = fz.max(f64::MIN_POSITIVE).ln() - ln_target;
+                last = Some((u, r, payload));
+                r
+            }
+            _ => OVERLOAD_RESIDUAL,
+        }
+    };
+    // First bracket [SMALL_ANGLE_RAD, MAX]; only for tiny loads [MIN_ANGLE_RAD, SMALL].
+    let (lo, mid, hi) = (MIN_ANGLE_RAD.ln(), SMALL_ANGLE_RAD.ln(), MAX_ENTRY_RAD.ln());
+    let found = match roots::find_root_regula_falsi(mid, hi, &mut residual, &mut AngleConvergency) {
+        Err(roots::SearchError::NoBracketing) => {
+            roots::find_root_regula_falsi(lo, mid, &mut residual, &mut AngleConvergency)
+        }
+        other => other,
+    };
+    let u = match found {
+        Ok(u) if u.is_finite() => u,
+        Ok(_)
+        | Err(roots::SearchError::NoConvergency)
+        | Err(roots::SearchError::ZeroDerivative) => {
+            return Err(Error::NoSolution(format!(
+                "{what} for {target:.1} N: the solver did not converge"
+            )))
+        }
+        Err(roots::SearchError::NoBracketing) => {
+            return Err(Error::NoSolution(format!(
+                "{what}: the soil cannot carry {target:.1} N on this wheel before the entry \
+                 angle reaches {:.0}° (the wheel would be buried), or the load is too small \
+                 to resolve",
+                MAX_ENTRY_RAD.to_degrees()
+            )))
+        }
+    };
+    let theta = u.exp();
+    let (miss, payload) = match last {
+        Some((lu, r, p)) if lu == u => (r.abs(), Ok(p)),
+        _ => match eval(theta) {
+            Ok((fz, p)) => ((fz.max(f64::MIN_POSITIVE).ln() - ln_target).abs(), Ok(p)),
+            Err(e) => (f64::INFINITY, Err(e)),
+        },
+    };
+    // A jump over the target (the model failing right above it) leaves a large residual.
+    if miss.is_nan() || miss > LN_LOAD_ACCEPT {
         return Err(Error::NoSolution(format!(
-            "{what}: the soil cannot carry {target:.1} N on this wheel (at most {hi_load:.1} N \
-             before the entry angle reaches {:.0}°; the wheel would be buried)",
-            MAX_ENTRY_RAD.to_degrees()
+            "{what} for {target:.1} N: no angle carries the load (the load model fails or jumps \
+             near it, e.g. an elastic rim too soft; residual {miss:.1e})"
         )));
     }
-    let lo = 1e-9;
-    let mut conv = roots::SimpleConvergency {
-        eps: 1e-10,
-        max_iter: 100,
-    };
-    roots::find_root_brent(lo, MAX_ENTRY_RAD, |t| load(t) - target, &mut conv)
-        .map_err(|e| Error::NoSolution(format!("{what} for {target:.1} N: {e:?}")))
+    payload.map(|p| (theta, p))
 }
