@@ -7,6 +7,7 @@
 //! control are deterministic and do no I/O beyond loading their configuration.
 
 pub mod error;
+pub mod msgs;
 pub mod physics;
 
 pub use error::{Error, Result};

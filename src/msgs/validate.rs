@@ -1,0 +1,172 @@
+//! Input checks for received messages: NaN/inf/out-of-range values and array-length
+//! mismatches are rejected with an error naming the field (`WheelState.radius_m[2]`).
+
+use super::{PwmSetpoint, SoilParameters, TerrainClass, WheelReconfig, WheelState};
+use crate::error::{in_range, non_negative, positive, Error, Result};
+
+/// A message whose field values can be checked before use.
+pub trait Validate {
+    /// Returns the first invalid field, named `Type.field[index]`.
+    fn validate(&self) -> Result<()>;
+}
+
+/// Checks that `value` is finite (any sign).
+pub fn check_finite(what: impl Into<String>, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            what: what.into(),
+            value,
+            reason: "must be a finite number".into(),
+        })
+    }
+}
+
+/// Checks that every per-wheel array has as many entries as `name`.
+pub fn check_lengths(ty: &str, names: usize, arrays: &[(&str, usize)]) -> Result<()> {
+    for (field, len) in arrays {
+        if *len != names {
+            return Err(Error::InvalidParameter {
+                what: format!("{ty}.{field} length"),
+                value: *len as f64,
+                reason: format!("must equal the number of wheel names ({names})"),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn each(
+    ty: &str,
+    field: &str,
+    values: &[f64],
+    check: impl Fn(String, f64) -> Result<f64>,
+) -> Result<()> {
+    for (i, v) in values.iter().enumerate() {
+        check(format!("{ty}.{field}[{i}]"), *v)?;
+    }
+    Ok(())
+}
+
+fn duty(what: String, v: f64) -> Result<f64> {
+    in_range(what, v, -100.0, 100.0)
+}
+
+impl Validate for SoilParameters {
+    fn validate(&self) -> Result<()> {
+        let t = "SoilParameters";
+        positive(format!("{t}.n"), self.n)?;
+        check_finite(format!("{t}.kc"), self.kc)?;
+        non_negative(format!("{t}.kphi"), self.kphi)?;
+        non_negative(format!("{t}.cohesion_pa"), self.cohesion_pa)?;
+        in_range(
+            format!("{t}.friction_angle_deg"),
+            self.friction_angle_deg,
+            0.0,
+            89.0,
+        )?;
+        positive(format!("{t}.shear_modulus_m"), self.shear_modulus_m)?;
+        positive(format!("{t}.unit_weight_n_m3"), self.unit_weight_n_m3)?;
+        Ok(())
+    }
+}
+
+impl Validate for TerrainClass {
+    fn validate(&self) -> Result<()> {
+        let t = "TerrainClass";
+        in_range(
+            format!("{t}.confidence"),
+            f64::from(self.confidence),
+            0.0,
+            1.0,
+        )?;
+        in_range(format!("{t}.slope_deg"), self.slope_deg, -90.0, 90.0)?;
+        non_negative(format!("{t}.obstacle_height_m"), self.obstacle_height_m)?;
+        let unlabelled = self.soil.is_empty() || self.soil == "unknown";
+        if unlabelled && !self.has_soil_parameters {
+            return Err(Error::UnknownName {
+                kind: "TerrainClass.soil",
+                name: self.soil.clone(),
+                known: "a soil label, or has_soil_parameters = true".into(),
+            });
+        }
+        if self.has_soil_parameters {
+            self.soil_parameters.validate()?;
+        }
+        Ok(())
+    }
+}
+
+impl Validate for WheelState {
+    fn validate(&self) -> Result<()> {
+        let t = "WheelState";
+        check_lengths(
+            t,
+            self.name.len(),
+            &[
+                ("radius_m", self.radius_m.len()),
+                ("width_m", self.width_m.len()),
+                ("angular_velocity_rad_s", self.angular_velocity_rad_s.len()),
+                ("motor_current_a", self.motor_current_a.len()),
+                ("duty_cycle", self.duty_cycle.len()),
+                ("actuator_status", self.actuator_status.len()),
+            ],
+        )?;
+        each(t, "radius_m", &self.radius_m, positive)?;
+        each(t, "width_m", &self.width_m, positive)?;
+        each(
+            t,
+            "angular_velocity_rad_s",
+            &self.angular_velocity_rad_s,
+            check_finite,
+        )?;
+        each(t, "motor_current_a", &self.motor_current_a, check_finite)?;
+        each(t, "duty_cycle", &self.duty_cycle, duty)?;
+        for (i, s) in self.actuator_status.iter().enumerate() {
+            if *s > WheelState::FAULT {
+                return Err(Error::InvalidParameter {
+                    what: format!("{t}.actuator_status[{i}]"),
+                    value: f64::from(*s),
+                    reason: "must be IDLE (0), MOVING (1) or FAULT (2)".into(),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Validate for WheelReconfig {
+    fn validate(&self) -> Result<()> {
+        let t = "WheelReconfig";
+        check_lengths(
+            t,
+            self.name.len(),
+            &[
+                ("radius_m", self.radius_m.len()),
+                ("width_m", self.width_m.len()),
+            ],
+        )?;
+        each(t, "radius_m", &self.radius_m, positive)?;
+        each(t, "width_m", &self.width_m, positive)?;
+        if self.source > WheelReconfig::HOLD {
+            return Err(Error::InvalidParameter {
+                what: format!("{t}.source"),
+                value: f64::from(self.source),
+                reason: "must be TABLE (0), SIMULATED (1), FALLBACK (2) or HOLD (3)".into(),
+            });
+        }
+        in_range(format!("{t}.expected_slip"), self.expected_slip, -1.0, 1.0)?;
+        non_negative(format!("{t}.expected_power_w"), self.expected_power_w)?;
+        non_negative(format!("{t}.expected_egp_pa"), self.expected_egp_pa)?;
+        Ok(())
+    }
+}
+
+impl Validate for PwmSetpoint {
+    fn validate(&self) -> Result<()> {
+        let t = "PwmSetpoint";
+        check_lengths(t, self.name.len(), &[("duty_cycle", self.duty_cycle.len())])?;
+        each(t, "duty_cycle", &self.duty_cycle, duty)
+    }
+}
