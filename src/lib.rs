@@ -6,6 +6,7 @@
 //! (CLI, ROS 2 node, bags). Lower layers never import higher ones; physics, plant, table and
 //! control are deterministic and do no I/O beyond loading their configuration.
 
+pub mod bag;
 pub mod error;
 pub mod msgs;
 pub mod physics;

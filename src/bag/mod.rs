@@ -1,0 +1,35 @@
+//! rosbag2 MCAP bags on the `mcap` crate: [`BagReader`] (a `.mcap` file or a rosbag2 directory
+//! of split files, messages in log-time order, bounded memory), [`BagWriter`] (profile `ros2`,
+//! `ros2msg` schemas, `cdr` messages, QoS metadata, zstd chunks, summary, atomic and
+//! deterministic output) and [`info`] (what `wheel-reconfig bag info` prints).
+
+mod info;
+mod qos;
+mod reader;
+mod writer;
+
+pub use info::{info, BagInfo, FileInfo, TopicInfo};
+pub use qos::{QosProfile, QosSummary};
+pub use reader::{BagMessage, BagReader, ChannelInfo};
+pub use writer::{BagWriter, TopicId, WriterOptions};
+
+use crate::error::Error;
+use std::path::Path;
+
+/// MCAP header profile of rosbag2 bags.
+pub const PROFILE: &str = "ros2";
+/// Schema encoding of ROS 2 `.msg` text.
+pub const SCHEMA_ENCODING: &str = "ros2msg";
+/// Message encoding of ROS 2 CDR payloads.
+pub const MESSAGE_ENCODING: &str = "cdr";
+/// Name of the MCAP metadata record rosbag2 writes.
+pub const ROSBAG2_METADATA: &str = "rosbag2";
+
+/// A bag error located in `file`.
+pub(crate) fn bag_error(file: &Path, msg: impl Into<String>) -> Error {
+    Error::Config {
+        file: file.to_path_buf(),
+        line: None,
+        msg: msg.into(),
+    }
+}

@@ -1,0 +1,643 @@
+//! Reading rosbag2 MCAP: one `.mcap` file or a rosbag2 directory (`metadata.yaml` listing
+//! split files). Messages come in log-time order through the mcap crate's indexed reader,
+//! one chunk in memory at a time per file (memory does not grow with bag length); every
+//! chunk's CRC is checked, so a corrupt chunk is an error naming the file, not bad data.
+
+use super::{bag_error, MESSAGE_ENCODING, PROFILE, SCHEMA_ENCODING};
+use crate::error::{Error, Result};
+use crate::msgs::{decode_payload, RosMessage};
+use mcap::records::{op, ChunkIndex};
+use mcap::sans_io::indexed_reader::{IndexedReadEvent, IndexedReader, IndexedReaderOptions};
+use mcap::sans_io::summary_reader::{SummaryReadEvent, SummaryReader, SummaryReaderOptions};
+use std::collections::{BTreeMap, HashMap};
+use std::fs::File;
+use std::io::{Read, Seek, SeekFrom};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// Chunks (compressed or not) larger than this are refused rather than allocated.
+const MAX_CHUNK_BYTES: u64 = 1 << 30;
+
+/// One channel (topic) of a bag.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelInfo {
+    pub topic: String,
+    /// Schema name, `pkg/msg/Type` (empty when the channel has no schema).
+    pub ros_type: String,
+    /// Message encoding, `cdr` for ROS 2.
+    pub message_encoding: String,
+    /// Schema encoding, `ros2msg` for ROS 2.
+    pub schema_encoding: String,
+    /// Full schema text.
+    pub schema_text: String,
+    /// `offered_qos_profiles` metadata (YAML text, may be empty).
+    pub offered_qos_profiles: String,
+    /// Why messages on this channel cannot be decoded as ROS 2 CDR, if so.
+    pub problem: Option<String>,
+}
+
+/// One message, owned, with its topic and type.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BagMessage {
+    pub topic: Arc<str>,
+    pub ros_type: Arc<str>,
+    pub log_time_ns: u64,
+    pub publish_time_ns: u64,
+    pub sequence: u32,
+    /// The serialized payload (CDR with encapsulation header for ROS 2 channels).
+    pub data: Vec<u8>,
+}
+
+impl BagMessage {
+    /// Decodes the payload as `T`, checking that the channel's type is `T`'s.
+    pub fn decode<T: RosMessage>(&self) -> Result<T> {
+        if &*self.ros_type != T::ros_type() {
+            return Err(Error::NoSolution(format!(
+                "topic {}: type {} is not {}",
+                self.topic,
+                self.ros_type,
+                T::ros_type()
+            )));
+        }
+        decode_payload::<T>(&self.data).map_err(|e| {
+            Error::NoSolution(format!(
+                "topic {} at {} ns: {e}",
+                self.topic, self.log_time_ns
+            ))
+        })
+    }
+}
+
+struct Channel {
+    topic: Arc<str>,
+    ros_type: Arc<str>,
+}
+
+/// One open `.mcap` file and its position in log-time order.
+struct McapFile {
+    path: PathBuf,
+    file: File,
+    size: u64,
+    profile: String,
+    library: String,
+    summary: mcap::Summary,
+    channels: HashMap<u16, Channel>,
+    chunks_by_data_offset: HashMap<u64, ChunkIndex>,
+    reader: Option<IndexedReader>,
+    chunk_buf: Vec<u8>,
+}
+
+/// A rosbag2 MCAP bag opened for reading.
+pub struct BagReader {
+    root: PathBuf,
+    files: Vec<McapFile>,
+    channels: Vec<ChannelInfo>,
+    warnings: Vec<String>,
+    rosbag2_metadata: Option<String>,
+    heads: Vec<Option<BagMessage>>,
+    started: bool,
+}
+
+fn read_exact_at(file: &mut File, path: &Path, offset: u64, buf: &mut [u8]) -> Result<()> {
+    file.seek(SeekFrom::Start(offset))
+        .and_then(|_| file.read_exact(buf))
+        .map_err(|e| Error::io(path, e))
+}
+
+fn mcap_err(path: &Path, what: &str, e: mcap::McapError) -> Error {
+    bag_error(path, format!("{what}: {e}"))
+}
+
+/// Lists the `.mcap` files of a bag path: the file itself, or a directory's
+/// `metadata.yaml` `relative_file_paths` (all `*.mcap` files, sorted, without one).
+fn bag_files(path: &Path) -> Result<Vec<PathBuf>> {
+    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
+    if meta.is_file() {
+        return Ok(vec![path.to_path_buf()]);
+    }
+    let yaml_path = path.join("metadata.yaml");
+    if yaml_path.is_file() {
+        let text = std::fs::read_to_string(&yaml_path).map_err(|e| Error::io(&yaml_path, e))?;
+        let doc: serde_yaml::Value =
+            serde_yaml::from_str(&text).map_err(|e| Error::yaml(&yaml_path, &e))?;
+        let files = doc
+            .get("rosbag2_bagfile_information")
+            .and_then(|i| i.get("relative_file_paths"))
+            .and_then(|f| f.as_sequence())
+            .ok_or_else(|| {
+                bag_error(
+                    &yaml_path,
+                    "no rosbag2_bagfile_information.relative_file_paths list",
+                )
+            })?;
+        let mut out = Vec::new();
+        for f in files {
+            let name = f.as_str().ok_or_else(|| {
+                bag_error(&yaml_path, "relative_file_paths entry is not a string")
+            })?;
+            let p = path.join(name);
+            if !p.is_file() {
+                return Err(bag_error(&p, "listed in metadata.yaml but missing"));
+            }
+            out.push(p);
+        }
+        if out.is_empty() {
+            return Err(bag_error(&yaml_path, "relative_file_paths is empty"));
+        }
+        return Ok(out);
+    }
+    let mut out: Vec<PathBuf> = std::fs::read_dir(path)
+        .map_err(|e| Error::io(path, e))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .collect();
+    out.sort();
+    if out.is_empty() {
+        return Err(bag_error(
+            path,
+            "directory has neither metadata.yaml nor .mcap files",
+        ));
+    }
+    Ok(out)
+}
+
+fn channel_problem(c: &mcap::Channel<'_>) -> Option<String> {
+    let Some(schema) = &c.schema else {
+        return Some("channel has no schema".into());
+    };
+    if c.message_encoding != MESSAGE_ENCODING {
+        return Some(format!(
+            "message encoding '{}' is not '{MESSAGE_ENCODING}'",
+            c.message_encoding
+        ));
+    }
+    if schema.encoding != SCHEMA_ENCODING {
+        return Some(format!(
+            "schema encoding '{}' is not '{SCHEMA_ENCODING}'",
+            schema.encoding
+        ));
+    }
+    let parts: Vec<&str> = schema.name.split('/').collect();
+    if parts.len() != 3 || parts.iter().any(|p| p.is_empty()) {
+        return Some(format!("schema name '{}' is not pkg/msg/Type", schema.name));
+    }
+    if std::str::from_utf8(&schema.data).is_err() {
+        return Some("schema text is not UTF-8".into());
+    }
+    None
+}
+
+impl McapFile {
+    fn open(path: &Path) -> Result<Self> {
+        let mut file = File::open(path).map_err(|e| Error::io(path, e))?;
+        let size = file.metadata().map_err(|e| Error::io(path, e))?.len();
+        if size == 0 {
+            return Err(bag_error(path, "empty file (0 bytes), not an MCAP bag"));
+        }
+        // Header record: magic (8), opcode (1), length (8), body.
+        let mut head = vec![0u8; usize::try_from(size.min(64 * 1024)).unwrap_or(64 * 1024)];
+        read_exact_at(&mut file, path, 0, &mut head)?;
+        if !head.starts_with(mcap::MAGIC) {
+            return Err(bag_error(path, "not an MCAP file (bad magic bytes)"));
+        }
+        let (profile, library) = parse_header(&head).unwrap_or_default();
+
+        let mut sr =
+            SummaryReader::new_with_options(SummaryReaderOptions::default().with_file_size(size));
+        while let Some(event) = sr.next_event() {
+            match event.map_err(|e| mcap_err(path, "cannot read the summary (truncated?)", e))? {
+                SummaryReadEvent::ReadRequest(need) => {
+                    let n = file.read(sr.insert(need)).map_err(|e| Error::io(path, e))?;
+                    sr.notify_read(n);
+                }
+                SummaryReadEvent::SeekRequest(to) => {
+                    let pos = file.seek(to).map_err(|e| Error::io(path, e))?;
+                    sr.notify_seeked(pos);
+                }
+            }
+        }
+        let summary = sr.finish().ok_or_else(|| {
+            bag_error(
+                path,
+                "no summary section: the bag is unindexed or was not closed (reindex it with `mcap recover`)",
+            )
+        })?;
+        let mut channels = HashMap::new();
+        for (id, c) in &summary.channels {
+            let ros_type = c
+                .schema
+                .as_ref()
+                .map(|s| s.name.clone())
+                .unwrap_or_default();
+            channels.insert(
+                *id,
+                Channel {
+                    topic: Arc::from(c.topic.as_str()),
+                    ros_type: Arc::from(ros_type.as_str()),
+                },
+            );
+        }
+        let mut chunks_by_data_offset = HashMap::new();
+        for ci in &summary.chunk_indexes {
+            let off = ci
+                .compressed_data_offset()
+                .map_err(|e| mcap_err(path, "bad chunk index", e))?;
+            chunks_by_data_offset.insert(off, ci.clone());
+        }
+        Ok(McapFile {
+            path: path.to_path_buf(),
+            file,
+            size,
+            profile,
+            library,
+            summary,
+            channels,
+            chunks_by_data_offset,
+            reader: None,
+            chunk_buf: Vec::new(),
+        })
+    }
+
+    /// The text of the `rosbag2` metadata record, if the file has one.
+    fn rosbag2_metadata(&mut self) -> Result<Option<String>> {
+        let Some(idx) = self
+            .summary
+            .metadata_indexes
+            .iter()
+            .find(|m| m.name == super::ROSBAG2_METADATA)
+            .cloned()
+        else {
+            return Ok(None);
+        };
+        if idx.offset.saturating_add(idx.length) > self.size || idx.length < 9 {
+            return Err(bag_error(
+                &self.path,
+                "metadata index points past the end of the file",
+            ));
+        }
+        let mut buf = vec![0u8; usize::try_from(idx.length).unwrap_or(0)];
+        read_exact_at(&mut self.file, &self.path, idx.offset, &mut buf)?;
+        let body = buf.get(9..).unwrap_or_default();
+        match mcap::read::parse_record(op::METADATA, body) {
+            Ok(mcap::records::Record::Metadata(m)) => {
+                Ok(m.metadata.get("serialized_metadata").cloned())
+            }
+            Ok(_) => Ok(None),
+            Err(e) => Err(mcap_err(&self.path, "bad rosbag2 metadata record", e)),
+        }
+    }
+
+    /// Reads, CRC-checks and hands the chunk whose compressed data starts at `offset` to the
+    /// indexed reader.
+    fn load_chunk(&mut self, offset: u64) -> Result<()> {
+        let path = self.path.clone();
+        let ci = self
+            .chunks_by_data_offset
+            .get(&offset)
+            .cloned()
+            .ok_or_else(|| bag_error(&path, format!("no chunk index for offset {offset}")))?;
+        let end = ci.chunk_start_offset.saturating_add(ci.chunk_length);
+        if end > self.size {
+            return Err(bag_error(
+                &path,
+                format!(
+                    "chunk at byte {} runs past the end of the file ({} > {} bytes): truncated",
+                    ci.chunk_start_offset, end, self.size
+                ),
+            ));
+        }
+        if ci.chunk_length > MAX_CHUNK_BYTES || ci.uncompressed_size > MAX_CHUNK_BYTES {
+            return Err(bag_error(
+                &path,
+                format!("chunk at byte {} is too large", ci.chunk_start_offset),
+            ));
+        }
+        let len = usize::try_from(ci.chunk_length).unwrap_or(0);
+        self.chunk_buf.resize(len, 0);
+        read_exact_at(
+            &mut self.file,
+            &path,
+            ci.chunk_start_offset,
+            &mut self.chunk_buf,
+        )?;
+        let corrupt = |m: String| {
+            bag_error(
+                &path,
+                format!("corrupt chunk at byte {}: {m}", ci.chunk_start_offset),
+            )
+        };
+        if self.chunk_buf.first() != Some(&op::CHUNK) {
+            return Err(corrupt("not a chunk record".into()));
+        }
+        let body = self.chunk_buf.get(9..).unwrap_or_default();
+        let (header, data) = match mcap::read::parse_record(op::CHUNK, body) {
+            Ok(mcap::records::Record::Chunk { header, data }) => (header, data),
+            Ok(_) => return Err(corrupt("not a chunk record".into())),
+            Err(e) => return Err(corrupt(e.to_string())),
+        };
+        if header.uncompressed_size > MAX_CHUNK_BYTES {
+            return Err(corrupt("uncompressed size too large".into()));
+        }
+        if header.uncompressed_crc != 0 {
+            let crc = match header.compression.as_str() {
+                "" => crc32fast::hash(&data),
+                other => {
+                    let raw =
+                        decompress(other, &data, header.uncompressed_size).map_err(corrupt)?;
+                    crc32fast::hash(&raw)
+                }
+            };
+            if crc != header.uncompressed_crc {
+                return Err(corrupt(format!(
+                    "CRC {crc:08x} does not match the recorded {:08x}",
+                    header.uncompressed_crc
+                )));
+            }
+        }
+        let reader = self
+            .reader
+            .as_mut()
+            .ok_or_else(|| bag_error(&path, "reader not started"))?;
+        reader
+            .insert_chunk_record_data(offset, &data)
+            .map_err(|e| corrupt(e.to_string()))
+    }
+
+    fn start(&mut self) -> Result<()> {
+        let opts = IndexedReaderOptions::new().with_record_length_limit(MAX_CHUNK_BYTES as usize);
+        let reader = IndexedReader::new_with_options(&self.summary, opts)
+            .map_err(|e| mcap_err(&self.path, "cannot index the bag", e))?;
+        self.reader = Some(reader);
+        Ok(())
+    }
+
+    /// The next message of this file in log-time order.
+    fn next_message(&mut self) -> Result<Option<BagMessage>> {
+        enum Step {
+            Load(u64),
+            Message(mcap::records::MessageHeader, Vec<u8>),
+        }
+        loop {
+            let reader = self
+                .reader
+                .as_mut()
+                .ok_or_else(|| bag_error(&self.path, "reader not started"))?;
+            let step = match reader.next_event() {
+                None => return Ok(None),
+                Some(Err(e)) => return Err(mcap_err(&self.path, "cannot read messages", e)),
+                Some(Ok(IndexedReadEvent::ReadChunkRequest { offset, .. })) => Step::Load(offset),
+                Some(Ok(IndexedReadEvent::Message { header, data })) => {
+                    Step::Message(header, data.to_vec())
+                }
+            };
+            match step {
+                Step::Load(offset) => self.load_chunk(offset)?,
+                Step::Message(header, data) => {
+                    let Some(ch) = self.channels.get(&header.channel_id) else {
+                        return Err(bag_error(
+                            &self.path,
+                            format!(
+                                "message at {} ns on channel {} that the summary does not list",
+                                header.log_time, header.channel_id
+                            ),
+                        ));
+                    };
+                    return Ok(Some(BagMessage {
+                        topic: ch.topic.clone(),
+                        ros_type: ch.ros_type.clone(),
+                        log_time_ns: header.log_time,
+                        publish_time_ns: header.publish_time,
+                        sequence: header.sequence,
+                        data,
+                    }));
+                }
+            }
+        }
+    }
+}
+
+/// Decompresses a chunk body (zstd or lz4) of exactly `size` bytes, without trusting
+/// anything inside it.
+fn decompress(compression: &str, data: &[u8], size: u64) -> std::result::Result<Vec<u8>, String> {
+    let size = usize::try_from(size).map_err(|_| "uncompressed size too large".to_string())?;
+    let out = match compression {
+        "zstd" => zstd::bulk::decompress(data, size).map_err(|e| format!("zstd: {e}"))?,
+        "lz4" => {
+            let mut dec = lz4::Decoder::new(data).map_err(|e| format!("lz4: {e}"))?;
+            let mut out = Vec::with_capacity(size);
+            (&mut dec)
+                .take(size as u64 + 1)
+                .read_to_end(&mut out)
+                .map_err(|e| format!("lz4: {e}"))?;
+            out
+        }
+        other => return Err(format!("unsupported compression '{other}'")),
+    };
+    if out.len() != size {
+        return Err(format!(
+            "decompressed to {} bytes, header says {size}",
+            out.len()
+        ));
+    }
+    Ok(out)
+}
+
+/// Profile and library of the MCAP header record at the start of `head`.
+fn parse_header(head: &[u8]) -> Option<(String, String)> {
+    let rest = head.get(mcap::MAGIC.len()..)?;
+    let (&opcode, rest) = rest.split_first()?;
+    if opcode != op::HEADER {
+        return None;
+    }
+    let (len, rest) = rest.split_first_chunk::<8>()?;
+    let len = usize::try_from(u64::from_le_bytes(*len)).ok()?;
+    match mcap::read::parse_record(op::HEADER, rest.get(..len)?) {
+        Ok(mcap::records::Record::Header(h)) => Some((h.profile, h.library)),
+        _ => None,
+    }
+}
+
+impl BagReader {
+    /// Opens a `.mcap` file or a rosbag2 bag directory. Every file must have a valid summary
+    /// (footer, channels, chunk indexes); channels that are not ROS 2 CDR are reported in
+    /// [`BagReader::warnings`] and their messages are still yielded as raw bytes.
+    pub fn open(path: impl AsRef<Path>) -> Result<Self> {
+        let path = path.as_ref();
+        let mut files = Vec::new();
+        for p in bag_files(path)? {
+            files.push(McapFile::open(&p)?);
+        }
+        let mut warnings = Vec::new();
+        let mut by_topic: BTreeMap<String, ChannelInfo> = BTreeMap::new();
+        let mut rosbag2_metadata = None;
+        for f in &mut files {
+            if f.profile != PROFILE {
+                warnings.push(format!(
+                    "{}: MCAP profile is '{}', not '{PROFILE}'",
+                    f.path.display(),
+                    f.profile
+                ));
+            }
+            if rosbag2_metadata.is_none() {
+                rosbag2_metadata = f.rosbag2_metadata()?;
+            }
+            let mut ids: Vec<_> = f.summary.channels.keys().copied().collect();
+            ids.sort_unstable();
+            for id in ids {
+                let Some(c) = f.summary.channels.get(&id) else {
+                    continue;
+                };
+                if by_topic.contains_key(&c.topic) {
+                    continue;
+                }
+                let problem = channel_problem(c);
+                if let Some(p) = &problem {
+                    warnings.push(format!(
+                        "topic {}: {p}; its messages cannot be decoded",
+                        c.topic
+                    ));
+                }
+                let schema = c.schema.as_deref();
+                by_topic.insert(
+                    c.topic.clone(),
+                    ChannelInfo {
+                        topic: c.topic.clone(),
+                        ros_type: schema.map(|s| s.name.clone()).unwrap_or_default(),
+                        message_encoding: c.message_encoding.clone(),
+                        schema_encoding: schema.map(|s| s.encoding.clone()).unwrap_or_default(),
+                        schema_text: schema
+                            .map(|s| String::from_utf8_lossy(&s.data).into_owned())
+                            .unwrap_or_default(),
+                        offered_qos_profiles: c
+                            .metadata
+                            .get("offered_qos_profiles")
+                            .cloned()
+                            .unwrap_or_default(),
+                        problem,
+                    },
+                );
+            }
+        }
+        let n = files.len();
+        Ok(BagReader {
+            root: path.to_path_buf(),
+            files,
+            channels: by_topic.into_values().collect(),
+            warnings,
+            rosbag2_metadata,
+            heads: vec![None; n],
+            started: false,
+        })
+    }
+
+    /// The path the bag was opened from.
+    pub fn path(&self) -> &Path {
+        &self.root
+    }
+
+    /// The `.mcap` files, in bag order.
+    pub fn files(&self) -> Vec<&Path> {
+        self.files.iter().map(|f| f.path.as_path()).collect()
+    }
+
+    /// Per file: path, size in bytes, header profile and library.
+    pub(crate) fn file_headers(&self) -> Vec<(PathBuf, u64, String, String)> {
+        self.files
+            .iter()
+            .map(|f| (f.path.clone(), f.size, f.profile.clone(), f.library.clone()))
+            .collect()
+    }
+
+    /// Chunk compression of every file's chunks (`""` = none).
+    pub(crate) fn chunk_compressions(&self) -> Vec<Vec<String>> {
+        self.files
+            .iter()
+            .map(|f| {
+                f.summary
+                    .chunk_indexes
+                    .iter()
+                    .map(|c| c.compression.clone())
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// Channels by topic name (sorted), merged over the files.
+    pub fn channels(&self) -> &[ChannelInfo] {
+        &self.channels
+    }
+
+    /// The channel of `topic`, if the bag has it.
+    pub fn channel(&self, topic: &str) -> Option<&ChannelInfo> {
+        self.channels.iter().find(|c| c.topic == topic)
+    }
+
+    /// Non-fatal problems found while opening (non-ROS-2 channels, profile).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The `serialized_metadata` YAML of the first file's `rosbag2` metadata record.
+    pub fn rosbag2_metadata(&self) -> Option<&str> {
+        self.rosbag2_metadata.as_deref()
+    }
+
+    /// The next message over all files in log-time order (ties: earlier file first), or
+    /// `None` at the end. Errors name the file (truncated or corrupt chunk).
+    pub fn next_message(&mut self) -> Result<Option<BagMessage>> {
+        if !self.started {
+            for (f, head) in self.files.iter_mut().zip(self.heads.iter_mut()) {
+                f.start()?;
+                *head = f.next_message()?;
+            }
+            self.started = true;
+        }
+        let mut best: Option<(usize, u64)> = None;
+        for (i, h) in self.heads.iter().enumerate() {
+            if let Some(m) = h {
+                if best.is_none_or(|(_, t)| m.log_time_ns < t) {
+                    best = Some((i, m.log_time_ns));
+                }
+            }
+        }
+        let Some((i, _)) = best else {
+            return Ok(None);
+        };
+        let (Some(file), Some(head)) = (self.files.get_mut(i), self.heads.get_mut(i)) else {
+            return Ok(None);
+        };
+        let next = file.next_message()?;
+        Ok(std::mem::replace(head, next))
+    }
+
+    /// Iterates over all messages in log-time order; stops after the first error.
+    pub fn messages(&mut self) -> Messages<'_> {
+        Messages {
+            reader: self,
+            failed: false,
+        }
+    }
+}
+
+/// Iterator over a bag's messages in log-time order.
+pub struct Messages<'a> {
+    reader: &'a mut BagReader,
+    failed: bool,
+}
+
+impl Iterator for Messages<'_> {
+    type Item = Result<BagMessage>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.failed {
+            return None;
+        }
+        match self.reader.next_message() {
+            Ok(m) => m.map(Ok),
+            Err(e) => {
+                self.failed = true;
+                Some(Err(e))
+            }
+        }
+    }
+}

@@ -1,0 +1,367 @@
+//! Writing rosbag2 MCAP: profile `ros2`, schemas `pkg/msg/Type` in `ros2msg` with their
+//! dependencies, `cdr` messages, `offered_qos_profiles` channel metadata, zstd chunks,
+//! statistics + indexes + summary and the `rosbag2` metadata record. Output goes to a
+//! temporary file that is renamed on [`BagWriter::finish`], so a bag is complete or absent;
+//! the bytes depend only on what was written (no wall clock, fixed record order).
+
+use super::{bag_error, QosProfile, MESSAGE_ENCODING, PROFILE, ROSBAG2_METADATA, SCHEMA_ENCODING};
+use crate::error::{Error, Result};
+use crate::msgs::{encode_payload, RosMessage};
+use mcap::records::{op, MessageHeader, Metadata};
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::{BufWriter, Read, Seek, SeekFrom, Write};
+use std::path::{Path, PathBuf};
+
+/// Chunk compression and size of a bag being written.
+#[derive(Debug, Clone)]
+pub struct WriterOptions {
+    /// `None` for uncompressed chunks; zstd by default.
+    pub compression: Option<mcap::Compression>,
+    /// Target uncompressed chunk size in bytes.
+    pub chunk_size: u64,
+    /// `ros_distro` recorded in the `rosbag2` metadata record.
+    pub ros_distro: String,
+}
+
+impl Default for WriterOptions {
+    fn default() -> Self {
+        WriterOptions {
+            compression: Some(mcap::Compression::Zstd),
+            chunk_size: 768 * 1024,
+            ros_distro: "jazzy".into(),
+        }
+    }
+}
+
+/// A topic registered with [`BagWriter::add_topic`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct TopicId(u16);
+
+struct Topic {
+    name: String,
+    ros_type: String,
+    qos: String,
+    count: u64,
+    sequence: u32,
+}
+
+/// A rosbag2 MCAP file being written.
+pub struct BagWriter {
+    path: PathBuf,
+    temp: tempfile::TempPath,
+    writer: mcap::Writer<BufWriter<File>>,
+    options: WriterOptions,
+    topics: BTreeMap<u16, Topic>,
+    time_range: Option<(u64, u64)>,
+}
+
+fn werr(path: &Path, e: mcap::McapError) -> Error {
+    bag_error(path, format!("cannot write bag: {e}"))
+}
+
+impl BagWriter {
+    /// Starts a bag that will appear at `path` (a `.mcap` file) when finished.
+    pub fn create(path: impl AsRef<Path>, options: WriterOptions) -> Result<Self> {
+        let path = path.as_ref().to_path_buf();
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let temp = tempfile::Builder::new()
+            .prefix(".wheel-reconfig-bag")
+            .suffix(".mcap.part")
+            .tempfile_in(&dir)
+            .map_err(|e| Error::io(&dir, e))?;
+        let file = temp
+            .as_file()
+            .try_clone()
+            .map_err(|e| Error::io(&path, e))?;
+        let temp = temp.into_temp_path();
+        let writer = mcap::WriteOptions::new()
+            .profile(PROFILE)
+            .library(concat!("wheel-reconfig ", env!("CARGO_PKG_VERSION")))
+            .compression(options.compression)
+            .chunk_size(Some(options.chunk_size))
+            .compression_threads(0)
+            .create(BufWriter::new(file))
+            .map_err(|e| werr(&path, e))?;
+        Ok(BagWriter {
+            path,
+            temp,
+            writer,
+            options,
+            topics: BTreeMap::new(),
+            time_range: None,
+        })
+    }
+
+    /// Registers `topic` of type `ros_type` (`pkg/msg/Type`) with its full `ros2msg` schema
+    /// text and offered QoS.
+    pub fn add_topic(
+        &mut self,
+        topic: &str,
+        ros_type: &str,
+        schema_text: &str,
+        qos: &[QosProfile],
+    ) -> Result<TopicId> {
+        self.add_topic_raw(topic, ros_type, schema_text, &QosProfile::to_yaml(qos))
+    }
+
+    /// Like [`BagWriter::add_topic`], with `offered_qos_profiles` YAML text as found in
+    /// another bag (for passing channels through unchanged).
+    pub fn add_topic_raw(
+        &mut self,
+        topic: &str,
+        ros_type: &str,
+        schema_text: &str,
+        offered_qos_profiles: &str,
+    ) -> Result<TopicId> {
+        if self.topics.values().any(|t| t.name == topic) {
+            return Err(bag_error(&self.path, format!("topic {topic} added twice")));
+        }
+        let schema = self
+            .writer
+            .add_schema(ros_type, SCHEMA_ENCODING, schema_text.as_bytes())
+            .map_err(|e| werr(&self.path, e))?;
+        let mut meta = BTreeMap::new();
+        meta.insert(
+            "offered_qos_profiles".to_string(),
+            offered_qos_profiles.to_string(),
+        );
+        let id = self
+            .writer
+            .add_channel(schema, topic, MESSAGE_ENCODING, &meta)
+            .map_err(|e| werr(&self.path, e))?;
+        self.topics.insert(
+            id,
+            Topic {
+                name: topic.into(),
+                ros_type: ros_type.into(),
+                qos: offered_qos_profiles.into(),
+                count: 0,
+                sequence: 0,
+            },
+        );
+        Ok(TopicId(id))
+    }
+
+    /// Registers `topic` for messages of type `T`.
+    pub fn add_topic_for<T: RosMessage>(
+        &mut self,
+        topic: &str,
+        qos: &[QosProfile],
+    ) -> Result<TopicId> {
+        self.add_topic(topic, T::ros_type(), &T::schema_text(), qos)
+    }
+
+    /// Writes one serialized payload (CDR with encapsulation header) at `log_time_ns`.
+    pub fn write_raw(&mut self, topic: TopicId, log_time_ns: u64, data: &[u8]) -> Result<()> {
+        let Some(t) = self.topics.get_mut(&topic.0) else {
+            return Err(bag_error(
+                &self.path,
+                format!("unknown topic id {}", topic.0),
+            ));
+        };
+        t.count += 1;
+        t.sequence = t.sequence.wrapping_add(1);
+        let header = MessageHeader {
+            channel_id: topic.0,
+            sequence: t.sequence,
+            log_time: log_time_ns,
+            publish_time: log_time_ns,
+        };
+        self.time_range = Some(match self.time_range {
+            None => (log_time_ns, log_time_ns),
+            Some((a, b)) => (a.min(log_time_ns), b.max(log_time_ns)),
+        });
+        self.writer
+            .write_to_known_channel(&header, data)
+            .map_err(|e| werr(&self.path, e))
+    }
+
+    /// Encodes `msg` as CDR and writes it at `log_time_ns`.
+    pub fn write<T: RosMessage>(
+        &mut self,
+        topic: TopicId,
+        log_time_ns: u64,
+        msg: &T,
+    ) -> Result<()> {
+        let data = encode_payload(msg)
+            .map_err(|e| bag_error(&self.path, format!("cannot encode {}: {e}", T::ros_type())))?;
+        self.write_raw(topic, log_time_ns, &data)
+    }
+
+    /// The rosbag2 `metadata.yaml` content (version 9) describing what was written.
+    fn rosbag2_yaml(&self) -> String {
+        let (start, end) = self.time_range.unwrap_or((0, 0));
+        let count: u64 = self.topics.values().map(|t| t.count).sum();
+        let file = self
+            .path
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let compression = match self.options.compression {
+            Some(mcap::Compression::Zstd) => "zstd",
+            Some(mcap::Compression::Lz4) => "lz4",
+            None => "",
+        };
+        let topics: Vec<serde_yaml::Value> = self
+            .topics
+            .values()
+            .map(|t| {
+                serde_yaml::to_value(serde_json::json!({
+                    "topic_metadata": {
+                        "name": t.name,
+                        "type": t.ros_type,
+                        "serialization_format": MESSAGE_ENCODING,
+                        "offered_qos_profiles": t.qos,
+                        "type_description_hash": "",
+                    },
+                    "message_count": t.count,
+                }))
+                .unwrap_or(serde_yaml::Value::Null)
+            })
+            .collect();
+        let doc = serde_json::json!({
+            "version": 9,
+            "storage_identifier": "mcap",
+            "duration": {"nanoseconds": end - start},
+            "starting_time": {"nanoseconds_since_epoch": start},
+            "message_count": count,
+            "compression_format": "",
+            "compression_mode": "",
+            "relative_file_paths": [file],
+            "files": [{
+                "path": file,
+                "starting_time": {"nanoseconds_since_epoch": start},
+                "duration": {"nanoseconds": end - start},
+                "message_count": count,
+            }],
+            "custom_data": null,
+            "ros_distro": self.options.ros_distro,
+            "chunk_compression": compression,
+        });
+        let mut doc = serde_yaml::to_value(doc).unwrap_or(serde_yaml::Value::Null);
+        if let Some(m) = doc.as_mapping_mut() {
+            m.insert(
+                "topics_with_message_count".into(),
+                serde_yaml::Value::Sequence(topics),
+            );
+        }
+        serde_yaml::to_string(&doc).unwrap_or_default()
+    }
+
+    /// Writes the metadata record, summary and footer, then renames the file into place.
+    pub fn finish(mut self) -> Result<PathBuf> {
+        let mut meta = BTreeMap::new();
+        meta.insert("serialized_metadata".to_string(), self.rosbag2_yaml());
+        meta.insert("ros_distro".to_string(), self.options.ros_distro.clone());
+        self.writer
+            .write_metadata(&Metadata {
+                name: ROSBAG2_METADATA.into(),
+                metadata: meta,
+            })
+            .map_err(|e| werr(&self.path, e))?;
+        self.writer.finish().map_err(|e| werr(&self.path, e))?;
+        let file = self
+            .writer
+            .into_inner()
+            .into_inner()
+            .map_err(|e| Error::io(&self.path, e.into_error()))?;
+        let mut file = file;
+        sort_summary_records(&mut file).map_err(|e| Error::io(&self.path, e))?;
+        file.sync_all().map_err(|e| Error::io(&self.path, e))?;
+        drop(file);
+        self.temp
+            .persist(&self.path)
+            .map_err(|e| Error::io(&self.path, e.error))?;
+        Ok(self.path)
+    }
+}
+
+/// The mcap crate writes summary Schema and Channel records in hash-map order; this sorts
+/// each run of them by id (same bytes, permuted within their group, so offsets hold) and
+/// recomputes the summary CRC, making the file deterministic.
+fn sort_summary_records(file: &mut File) -> std::io::Result<()> {
+    let bad = |m: &str| std::io::Error::new(std::io::ErrorKind::InvalidData, m.to_string());
+    let size = file.seek(SeekFrom::End(0))?;
+    let magic = mcap::MAGIC.len() as u64;
+    let footer_start = size
+        .checked_sub(magic + 29)
+        .ok_or_else(|| bad("file too short for a footer"))?;
+    let mut footer = [0u8; 29];
+    file.seek(SeekFrom::Start(footer_start))?;
+    file.read_exact(&mut footer)?;
+    let summary_start = footer
+        .get(9..17)
+        .and_then(|b| b.try_into().ok())
+        .map(u64::from_le_bytes)
+        .ok_or_else(|| bad("bad footer"))?;
+    if footer.first() != Some(&op::FOOTER) || summary_start == 0 || summary_start > footer_start {
+        return Err(bad("no summary section"));
+    }
+    let len =
+        usize::try_from(footer_start - summary_start).map_err(|_| bad("summary too large"))?;
+    let mut summary = vec![0u8; len];
+    file.seek(SeekFrom::Start(summary_start))?;
+    file.read_exact(&mut summary)?;
+
+    // Records: (opcode, start, end) in file order.
+    let mut records = Vec::new();
+    let mut pos = 0usize;
+    while pos < summary.len() {
+        let opcode = *summary.get(pos).ok_or_else(|| bad("truncated record"))?;
+        let l = summary
+            .get(pos + 1..pos + 9)
+            .and_then(|b| b.try_into().ok())
+            .map(u64::from_le_bytes)
+            .ok_or_else(|| bad("truncated record"))?;
+        let end = usize::try_from(l)
+            .ok()
+            .and_then(|l| (pos + 9).checked_add(l))
+            .filter(|e| *e <= summary.len())
+            .ok_or_else(|| bad("record runs past the summary"))?;
+        records.push((opcode, pos, end));
+        pos = end;
+    }
+    let mut sorted = summary.clone();
+    let mut i = 0;
+    while i < records.len() {
+        let (opcode, start, _) = records[i];
+        let mut j = i;
+        while j < records.len() && records[j].0 == opcode {
+            j += 1;
+        }
+        if opcode == op::SCHEMA || opcode == op::CHANNEL {
+            let mut run: Vec<&[u8]> = records[i..j]
+                .iter()
+                .filter_map(|(_, s, e)| summary.get(*s..*e))
+                .collect();
+            // The id is the first u16 of each record body.
+            run.sort_by_key(|r| r.get(9..11).map(|b| u16::from_le_bytes([b[0], b[1]])));
+            let bytes: Vec<u8> = run.concat();
+            if let Some(dst) = sorted.get_mut(start..start + bytes.len()) {
+                dst.copy_from_slice(&bytes);
+            }
+        }
+        i = j;
+    }
+    if sorted == summary {
+        return Ok(());
+    }
+    file.seek(SeekFrom::Start(summary_start))?;
+    file.write_all(&sorted)?;
+    let stored_crc = footer
+        .get(25..29)
+        .and_then(|b| b.try_into().ok())
+        .map(u32::from_le_bytes);
+    if stored_crc != Some(0) {
+        let mut h = crc32fast::Hasher::new();
+        h.update(&sorted);
+        h.update(footer.get(..25).unwrap_or_default());
+        file.seek(SeekFrom::Start(footer_start + 25))?;
+        file.write_all(&h.finalize().to_le_bytes())?;
+    }
+    Ok(())
+}
