@@ -484,6 +484,12 @@ fn writer_output_is_deterministic_and_atomic() {
         a_bytes == b_bytes,
         "same input gave different bytes (first at {first:?})"
     );
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = std::fs::metadata(&a).unwrap().permissions().mode();
+        assert_eq!(mode & 0o777, 0o644);
+    }
     // The summary still validates (CRC recomputed after sorting) in the Python reader.
     python(&["summary", a.to_str().unwrap()]);
 
@@ -696,4 +702,31 @@ fn qos_yaml_matches_rosbag2_text() {
     // with history keep-last (1) instead of unknown (3) and depth 10.
     let expect = "- history: 1\n  depth: 10\n  reliability: 1\n  durability: 2\n  deadline:\n    sec: 0\n    nsec: 0\n  lifespan:\n    sec: 0\n    nsec: 0\n  liveliness: 1\n  liveliness_lease_duration:\n    sec: 0\n    nsec: 0\n  avoid_ros_namespace_conventions: false";
     assert_eq!(QosProfile::to_yaml(&[QosProfile::reliable(10)]), expect);
+}
+
+#[test]
+fn byte_flips_anywhere_are_errors_naming_the_file_or_readable() {
+    // Every 7th byte of the talker bag (header, chunk, summary, footer) flipped: reading
+    // either fails with an error naming the file or still yields messages; never a panic.
+    // (An exhaustive run over all bytes of the three rosbag2 bags found no panic either.)
+    let bytes = std::fs::read(Path::new(SHARED).join("rosbag2/talker/talker.mcap")).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("talker_flipped.mcap");
+    let (mut ok, mut err) = (0, 0);
+    for pos in (0..bytes.len()).step_by(7) {
+        let mut b = bytes.clone();
+        b[pos] ^= 0xff;
+        std::fs::write(&p, &b).unwrap();
+        match read_all(&p) {
+            Ok(n) => {
+                assert!(n <= 20, "@{pos}: {n} messages");
+                ok += 1;
+            }
+            Err(e) => {
+                assert!(e.contains("talker_flipped.mcap"), "@{pos}: {e}");
+                err += 1;
+            }
+        }
+    }
+    assert!(ok > 0 && err > 0, "ok {ok} err {err}");
 }

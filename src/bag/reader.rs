@@ -335,8 +335,15 @@ impl McapFile {
             Ok(_) => return Err(corrupt("not a chunk record".into())),
             Err(e) => return Err(corrupt(e.to_string())),
         };
-        if header.uncompressed_size > MAX_CHUNK_BYTES {
-            return Err(corrupt("uncompressed size too large".into()));
+        // The indexed reader trusts the chunk index: it must agree with the chunk record.
+        let consistent = header.compression == ci.compression
+            && header.uncompressed_size == ci.uncompressed_size
+            && data.len() as u64 == ci.compressed_size
+            && (!ci.compression.is_empty() || ci.compressed_size == ci.uncompressed_size);
+        if !consistent {
+            return Err(corrupt(
+                "chunk record does not match its chunk index".into(),
+            ));
         }
         if header.uncompressed_crc != 0 {
             let crc = match header.compression.as_str() {

@@ -271,6 +271,13 @@ impl BagWriter {
             .map_err(|e| Error::io(&self.path, e.into_error()))?;
         let mut file = file;
         sort_summary_records(&mut file).map_err(|e| Error::io(&self.path, e))?;
+        // Temp files are created 0600; a bag is an ordinary readable file.
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            file.set_permissions(std::fs::Permissions::from_mode(0o644))
+                .map_err(|e| Error::io(&self.path, e))?;
+        }
         file.sync_all().map_err(|e| Error::io(&self.path, e))?;
         drop(file);
         self.temp
