@@ -380,6 +380,21 @@ fn our_bag_is_read_by_rosbags_and_mcap_ros2() {
             _ => "none",
         };
         assert_eq!(py["compression"], serde_json::json!([comp]));
+        assert_eq!(py["statistics_message_count"], 84);
+        assert_eq!(py["message_indexes"], true);
+        let times: Vec<u64> = py["log_times"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| t.as_u64().unwrap())
+            .collect();
+        assert!(times.windows(2).all(|w| w[0] <= w[1]));
+        if name != "none.mcap" {
+            assert!(
+                py["chunk_count"].as_u64().unwrap() > 1,
+                "{name}: small chunks"
+            );
+        }
     }
 }
 

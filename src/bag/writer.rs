@@ -192,7 +192,8 @@ impl BagWriter {
         self.write_raw(topic, log_time_ns, &data)
     }
 
-    /// The rosbag2 `metadata.yaml` content (version 9) describing what was written.
+    /// The rosbag2 `metadata.yaml` content (version 8: QoS as a string with integer enums, as
+    /// [`QosProfile::to_yaml`] writes it) describing what was written.
     fn rosbag2_yaml(&self) -> String {
         let (start, end) = self.time_range.unwrap_or((0, 0));
         let count: u64 = self.topics.values().map(|t| t.count).sum();
@@ -201,11 +202,6 @@ impl BagWriter {
             .file_name()
             .map(|f| f.to_string_lossy().into_owned())
             .unwrap_or_default();
-        let compression = match self.options.compression {
-            Some(mcap::Compression::Zstd) => "zstd",
-            Some(mcap::Compression::Lz4) => "lz4",
-            None => "",
-        };
         let topics: Vec<serde_yaml::Value> = self
             .topics
             .values()
@@ -224,7 +220,7 @@ impl BagWriter {
             })
             .collect();
         let doc = serde_json::json!({
-            "version": 9,
+            "version": 8,
             "storage_identifier": "mcap",
             "duration": {"nanoseconds": end - start},
             "starting_time": {"nanoseconds_since_epoch": start},
@@ -240,7 +236,6 @@ impl BagWriter {
             }],
             "custom_data": null,
             "ros_distro": self.options.ros_distro,
-            "chunk_compression": compression,
         });
         let mut doc = serde_yaml::to_value(doc).unwrap_or(serde_yaml::Value::Null);
         if let Some(m) = doc.as_mapping_mut() {

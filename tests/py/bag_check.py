@@ -42,8 +42,13 @@ def summary(path):
             topics[ch.topic]["count"] += 1
             times.append(msg.log_time)
         comp = sorted({c.compression or "none" for c in s.chunk_indexes})
+        stats = s.statistics.message_count if s.statistics else None
+        chunks = len(s.chunk_indexes)
+        # Every chunk that holds messages has message indexes (a chunk may hold only schemas).
+        indexed = all(c.message_index_offsets or c.message_end_time == 0 for c in s.chunk_indexes)
     return {"profile": header.profile, "topics": topics, "log_times": times,
-            "compression": comp, "message_count": len(times)}
+            "compression": comp, "message_count": len(times), "statistics_message_count": stats,
+            "chunk_count": chunks, "message_indexes": indexed}
 
 
 def same(a, b, where):
