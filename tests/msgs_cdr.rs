@@ -386,3 +386,49 @@ fn validation_names_the_field() {
         .to_string()
         .contains("WheelReconfig.source"));
 }
+
+#[test]
+fn interface_package_lists_every_msg_file() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/msg");
+    let mut files: Vec<String> = std::fs::read_dir(format!("{root}/msg"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    assert_eq!(
+        files,
+        [
+            "PwmSetpoint.msg",
+            "SoilParameters.msg",
+            "TerrainClass.msg",
+            "WheelReconfig.msg",
+            "WheelState.msg"
+        ]
+    );
+    let cmake = std::fs::read_to_string(format!("{root}/CMakeLists.txt")).unwrap();
+    assert!(cmake.contains("rosidl_generate_interfaces(${PROJECT_NAME}"));
+    assert!(cmake.contains("DEPENDENCIES std_msgs"));
+    for f in &files {
+        assert!(
+            cmake.contains(&format!("\"msg/{f}\"")),
+            "{f} not in CMakeLists.txt"
+        );
+        let text = std::fs::read_to_string(format!("{root}/msg/{f}")).unwrap();
+        let first_field = text
+            .lines()
+            .map(|l| l.split('#').next().unwrap().trim())
+            .find(|l| !l.is_empty() && !l.contains('='))
+            .unwrap();
+        assert_eq!(first_field, "std_msgs/Header header", "{f}");
+    }
+    let xml = std::fs::read_to_string(format!("{root}/package.xml")).unwrap();
+    for needle in [
+        "<package format=\"3\">",
+        "<name>wheel_reconfig_msgs</name>",
+        "<buildtool_depend>rosidl_default_generators</buildtool_depend>",
+        "<depend>std_msgs</depend>",
+        "<member_of_group>rosidl_interface_packages</member_of_group>",
+    ] {
+        assert!(xml.contains(needle), "package.xml lacks {needle}");
+    }
+}
