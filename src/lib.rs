@@ -8,6 +8,7 @@
 
 pub mod error;
 pub mod physics;
+pub mod plant;
 
 pub use error::{Error, Result};
 pub mod cli;

@@ -8,6 +8,7 @@ use std::process::ExitCode;
 pub mod bag;
 pub mod optimize;
 pub mod output;
+pub mod simulate;
 pub mod soils;
 pub mod wheel;
 
@@ -27,6 +28,8 @@ pub enum Command {
     Wheel(wheel::Args),
     /// Rocker-bogie design optimisation (thesis chapter 3).
     Optimize(optimize::Args),
+    /// Simulate the rocker-bogie plant on a terrain or course (thesis 4.5).
+    Simulate(Box<simulate::Args>),
     /// Inspect rosbag2 MCAP bags.
     #[command(subcommand)]
     Bag(bag::Command),
@@ -39,6 +42,7 @@ pub fn main() -> ExitCode {
         Command::Soils(a) => soils::run(a),
         Command::Wheel(a) => wheel::run(a),
         Command::Optimize(a) => optimize::run(a),
+        Command::Simulate(a) => simulate::run(a),
         Command::Bag(c) => bag::run(c),
     };
     match result {

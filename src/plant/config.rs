@@ -1,0 +1,90 @@
+//! Rover configuration (`config/rover.yaml`): geometry, masses, motor, contact, actuator.
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+use super::actuator::ActuatorConfig;
+use super::dynamics::ContactParams;
+use super::geometry::{Geometry, Masses};
+use super::terrain::line_of_nth;
+use crate::error::{positive, Error, Result};
+use crate::physics::Motor;
+
+/// The shipped configuration (thesis Table 4.1).
+pub const DEFAULT_ROVER_YAML: &str = include_str!("../../config/rover.yaml");
+
+/// Everything the plant needs besides terrain and run options.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RoverConfig {
+    pub geometry: Geometry,
+    pub masses: Masses,
+    /// Gravity, m/s² (the appendix uses Mars, 3.711).
+    pub gravity_mps2: f64,
+    /// Spin inertia of one wheel about its axle, kg·m² (held constant when it reshapes).
+    pub wheel_spin_inertia_kgm2: f64,
+    pub contact: ContactParams,
+    pub motor: Motor,
+    pub actuator: ActuatorConfig,
+}
+
+impl RoverConfig {
+    /// The built-in configuration.
+    pub fn builtin() -> Result<RoverConfig> {
+        RoverConfig::from_yaml_str(DEFAULT_ROVER_YAML, Path::new("config/rover.yaml"))
+    }
+
+    /// Reads and validates a rover file.
+    pub fn from_file(path: &Path) -> Result<RoverConfig> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        RoverConfig::from_yaml_str(&text, path)
+    }
+
+    /// Parses and validates; errors name the file, key and line.
+    pub fn from_yaml_str(text: &str, origin: &Path) -> Result<RoverConfig> {
+        let cfg: RoverConfig = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        cfg.validate().map_err(|e| {
+            let key = match &e {
+                Error::InvalidParameter { what, .. } => {
+                    what.rsplit(['.', ' ']).next().unwrap_or("").to_string()
+                }
+                _ => String::new(),
+            };
+            Error::Config {
+                file: origin.to_path_buf(),
+                line: if key.is_empty() {
+                    None
+                } else {
+                    line_of_nth(text, &key, 0)
+                },
+                msg: e.to_string(),
+            }
+        })?;
+        Ok(cfg)
+    }
+
+    /// Checks every section (geometry closes, masses positive, motor, actuator, contact).
+    pub fn validate(&self) -> Result<()> {
+        self.geometry.validate()?;
+        self.geometry.mass_model(&self.masses)?;
+        positive("gravity_mps2", self.gravity_mps2)?;
+        positive("wheel_spin_inertia_kgm2", self.wheel_spin_inertia_kgm2)?;
+        crate::error::non_negative("contact.damping_n_s_per_m", self.contact.damping_n_s_per_m)?;
+        positive("contact.rest_speed_mps", self.contact.rest_speed_mps)?;
+        self.motor.validate()?;
+        self.actuator.validate()?;
+        let r_max = self.actuator.radius_max_m;
+        let gap = self
+            .geometry
+            .wheelbase_rear_m
+            .min(self.geometry.wheelbase_front_m);
+        if 2.0 * r_max >= gap {
+            return Err(Error::InvalidParameter {
+                what: "actuator.radius_max_m".into(),
+                value: r_max,
+                reason: format!("wheels of this radius would overlap on a {gap} m wheel base"),
+            });
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,534 @@
+//! Forward dynamics of one rover side (thesis 4.38–4.51) in minimal coordinates.
+//!
+//! q = (x_B, y_B, θ₁, θ₂): pivot B, pitch θ₁ of the rocker+chassis from its nominal pose and
+//! bogie angle θ₂ relative to it, so the pin joint at B holds exactly (no constraint drift).
+//! The mass matrix comes from the body Jacobians, M = Σ m Jᵀ J + I eᵀ e; the generalised
+//! forces from gravity, the wheel–soil resultants at the wheel centres and the motor stator
+//! reactions. Wheel spins ω (world frame, positive rolling forward) are extra DOFs with
+//! I_w ω̇ = τ_motor − T_soil. One step is linearly implicit in the velocities (motor line,
+//! slip and contact damping are stiff against the small wheel inertia) and then updates q
+//! with the new velocities (semi-implicit Euler).
+
+use std::ops::AddAssign;
+
+use nalgebra::{Rotation2, SMatrix, SVector, Vector2};
+use serde::Serialize;
+
+use super::geometry::MassModel;
+use super::terrain::Terrain;
+use crate::error::{Error, Result};
+use crate::physics::contact::{self, ContactAngles, Wheel, WheelForces};
+use crate::physics::{Motor, MotorLaw};
+
+/// Rocker+chassis and bogie indices.
+pub const ROCKER_CHASSIS: usize = 0;
+pub const BOGIE: usize = 1;
+/// Which body carries each wheel (1 rear, 2 middle on the bogie; 3 front on the rocker).
+pub const WHEEL_BODY: [usize; 3] = [BOGIE, BOGIE, ROCKER_CHASSIS];
+
+/// Contact knobs (config `contact:`).
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactParams {
+    /// Normal damping of the plastic soil (Chrono SCM style), N·s/m per wheel. The soil does
+    /// not pull the wheel down: the normal force is clamped at zero.
+    pub damping_n_s_per_m: f64,
+    /// Speed scale below which shear (traction, rolling resistance, soil torque) fades out
+    /// and the contact tends to the symmetric static patch of (4.5), m/s.
+    pub rest_speed_mps: f64,
+}
+
+impl Default for ContactParams {
+    fn default() -> Self {
+        ContactParams {
+            damping_n_s_per_m: 1500.0,
+            rest_speed_mps: 0.005,
+        }
+    }
+}
+
+/// Generalised state.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DynState {
+    pub q: [f64; 4],
+    pub qd: [f64; 4],
+    /// Wheel spin, rad/s (positive rolling forward).
+    pub omega: [f64; 3],
+}
+
+/// One wheel's contact in one step.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WheelContact {
+    pub in_contact: bool,
+    /// Penetration of the wheel circle into the ground along the local normal, m.
+    pub sinkage_m: f64,
+    pub angles: ContactAngles,
+    pub slip: f64,
+    /// Resultants along the local tangent/normal (shear blended in with speed, damping added).
+    pub local: WheelForces,
+    /// Resultant force on the wheel centre in the world frame, N.
+    pub force_world_n: [f64; 2],
+    /// Local terrain slope at the contact, rad.
+    pub ground_slope_rad: f64,
+    /// Soil name at the contact.
+    #[serde(skip)]
+    pub soil_index: usize,
+}
+
+impl WheelContact {
+    const NONE: WheelContact = WheelContact {
+        in_contact: false,
+        sinkage_m: 0.0,
+        angles: ContactAngles::NONE,
+        slip: 0.0,
+        local: WheelForces {
+            drawbar_pull_n: 0.0,
+            vertical_n: 0.0,
+            torque_nm: 0.0,
+        },
+        force_world_n: [0.0, 0.0],
+        ground_slope_rad: 0.0,
+        soil_index: 0,
+    };
+}
+
+/// Linearisation of one wheel's forces in its tangential velocity and spin.
+#[derive(Debug, Clone, Copy, Default)]
+struct ContactJac {
+    t: Vector2<f64>,
+    n: Vector2<f64>,
+    /// ∂(F_t, F_n, T)/∂v_t and ∂/∂ω; ∂F_n/∂v_n = −c.
+    d_dv: [f64; 3],
+    d_dw: [f64; 3],
+    damping: f64,
+}
+
+/// Constant model data.
+#[derive(Debug, Clone)]
+pub struct Dynamics {
+    mass: [f64; 2],
+    inertia: [f64; 2],
+    cg0: [Vector2<f64>; 2],
+    wheel0: [Vector2<f64>; 3],
+    pivot_a0: Vector2<f64>,
+    pub gravity: f64,
+    pub wheel_inertia: f64,
+    pub contact: ContactParams,
+    pub motor: Motor,
+}
+
+/// Kinematic snapshot: world positions and velocities of the points that matter.
+#[derive(Debug, Clone, Copy)]
+pub struct Kinematics {
+    pub pivot_b: Vector2<f64>,
+    pub pivot_a: Vector2<f64>,
+    pub cg: [Vector2<f64>; 2],
+    pub wheel: [Vector2<f64>; 3],
+    pub wheel_vel: [Vector2<f64>; 3],
+    /// Body angles φ (world), rad.
+    pub phi: [f64; 2],
+    pub phid: [f64; 2],
+    /// Offsets from B (world) of CGs and wheels.
+    cg_off: [Vector2<f64>; 2],
+    wheel_off: [Vector2<f64>; 3],
+}
+
+fn perp(v: Vector2<f64>) -> Vector2<f64> {
+    Vector2::new(-v.y, v.x)
+}
+
+/// Angle row e_k: φ_k = e_k · q.
+fn angle_row(body: usize) -> SVector<f64, 4> {
+    if body == BOGIE {
+        SVector::<f64, 4>::new(0.0, 0.0, 1.0, 1.0)
+    } else {
+        SVector::<f64, 4>::new(0.0, 0.0, 1.0, 0.0)
+    }
+}
+
+/// Point Jacobian (2×4) of a body point with world offset `off` from B.
+fn point_jac(body: usize, off: Vector2<f64>) -> SMatrix<f64, 2, 4> {
+    let p = perp(off);
+    let th2 = if body == BOGIE { 1.0 } else { 0.0 };
+    SMatrix::<f64, 2, 4>::new(1.0, 0.0, p.x, p.x * th2, 0.0, 1.0, p.y, p.y * th2)
+}
+
+/// Unclamped motor line at (duty, ω): torque and slope −∂τ/∂ω (4.27 or armature law).
+fn motor_line(motor: &Motor, duty: f64, omega: f64) -> (f64, f64) {
+    let ts = motor.stall_torque_nm;
+    let wn = motor.no_load_speed_rad_s();
+    let d = duty.clamp(-100.0, 100.0);
+    match motor.law {
+        MotorLaw::Thesis => {
+            let k = ts * 100.0 / (wn * d.abs().max(1e-6));
+            let sign = if d > 0.0 {
+                1.0
+            } else if d < 0.0 {
+                -1.0
+            } else {
+                0.0
+            };
+            (ts * sign - k * omega, k)
+        }
+        MotorLaw::Armature => {
+            let k = ts / wn;
+            (ts * d / 100.0 - k * omega, k)
+        }
+    }
+}
+
+/// Smooth 0→1 ramp (3x² − 2x³) and its derivative.
+fn smoothstep(x: f64) -> (f64, f64) {
+    if x <= 0.0 {
+        (0.0, 0.0)
+    } else if x >= 1.0 {
+        (1.0, 0.0)
+    } else {
+        (x * x * (3.0 - 2.0 * x), 6.0 * x * (1.0 - x))
+    }
+}
+
+/// Slip (4.1) via `contact::slip_ratio` and its partial derivatives in rim and ground speed.
+fn slip_and_partials(rim: f64, v: f64) -> (f64, f64, f64) {
+    let s = contact::slip_ratio(rim, v);
+    if s.abs() >= 1.0 || (rim.abs() < 1e-9 && v.abs() < 1e-9) {
+        return (s, 0.0, 0.0);
+    }
+    if rim.abs() >= v.abs() {
+        (s, v / (rim * rim), -1.0 / rim)
+    } else {
+        (s, 1.0 / v, -rim / (v * v))
+    }
+}
+
+impl Dynamics {
+    pub fn new(
+        mm: &MassModel,
+        gravity: f64,
+        wheel_inertia: f64,
+        contact: ContactParams,
+        motor: Motor,
+    ) -> Dynamics {
+        let b = Vector2::from(mm.bogie_pivot_m);
+        let v = |p: [f64; 2]| Vector2::from(p) - b;
+        Dynamics {
+            mass: [mm.rocker_chassis.mass_kg, mm.bogie.mass_kg],
+            inertia: [mm.rocker_chassis.inertia_kgm2, mm.bogie.inertia_kgm2],
+            cg0: [v(mm.rocker_chassis.cg_m), v(mm.bogie.cg_m)],
+            wheel0: [v(mm.wheels_m[0]), v(mm.wheels_m[1]), v(mm.wheels_m[2])],
+            pivot_a0: v(mm.rocker_pivot_m),
+            gravity,
+            wheel_inertia,
+            contact,
+            motor,
+        }
+    }
+
+    /// Body masses (rocker+chassis, bogie), kg.
+    pub fn masses(&self) -> [f64; 2] {
+        self.mass
+    }
+
+    /// Nominal wheel-centre offsets from B.
+    pub fn wheel_offsets(&self) -> [Vector2<f64>; 3] {
+        self.wheel0
+    }
+
+    /// Positions and velocities for a state (forward kinematics).
+    pub fn kinematics(&self, s: &DynState) -> Kinematics {
+        let b = Vector2::new(s.q[0], s.q[1]);
+        let bd = Vector2::new(s.qd[0], s.qd[1]);
+        let phi = [s.q[2], s.q[2] + s.q[3]];
+        let phid = [s.qd[2], s.qd[2] + s.qd[3]];
+        let rot = [Rotation2::new(phi[0]), Rotation2::new(phi[1])];
+        let cg_off = [rot[0] * self.cg0[0], rot[1] * self.cg0[1]];
+        let mut wheel_off = [Vector2::zeros(); 3];
+        let mut wheel = [Vector2::zeros(); 3];
+        let mut wheel_vel = [Vector2::zeros(); 3];
+        for i in 0..3 {
+            let k = WHEEL_BODY[i];
+            wheel_off[i] = rot[k] * self.wheel0[i];
+            wheel[i] = b + wheel_off[i];
+            wheel_vel[i] = bd + perp(wheel_off[i]) * phid[k];
+        }
+        Kinematics {
+            pivot_b: b,
+            pivot_a: b + rot[0] * self.pivot_a0,
+            cg: [b + cg_off[0], b + cg_off[1]],
+            wheel,
+            wheel_vel,
+            phi,
+            phid,
+            cg_off,
+            wheel_off,
+        }
+    }
+
+    /// Wheel–soil contact of one wheel (angles from the local terrain normal, forces along
+    /// the local tangent/normal then rotated to the world frame).
+    fn wheel_contact(
+        &self,
+        terrain: &Terrain,
+        wheel: &Wheel,
+        centre: Vector2<f64>,
+        vel: Vector2<f64>,
+        omega: f64,
+    ) -> Result<(WheelContact, ContactJac)> {
+        let r = wheel.radius_m;
+        let g = terrain.closest(centre, r * 1.05);
+        let n = g.normal;
+        let t = Vector2::new(n.y, -n.x);
+        let v_t = t.dot(&vel);
+        let v_n = n.dot(&vel);
+        let rim = r * omega;
+        let (slip, ds_drim, ds_dv) = slip_and_partials(rim, v_t);
+        if g.distance_m >= r {
+            let mut c = WheelContact::NONE;
+            c.slip = slip;
+            return Ok((
+                c,
+                ContactJac {
+                    t,
+                    n,
+                    ..Default::default()
+                },
+            ));
+        }
+        let cos_f = g.distance_m / r;
+        let entry = cos_f.clamp(-1.0, 1.0).acos();
+        if entry > contact::MAX_ENTRY_RAD {
+            return Err(Error::NoSolution(format!(
+                "wheel buried at x = {:.3} m: entry angle {:.0}° (the step diverged or the \
+                 soil cannot carry the rover)",
+                centre.x,
+                entry.to_degrees()
+            )));
+        }
+        let soil_index = terrain.soil_index_at(g.point.x);
+        let soil = terrain.soil(soil_index);
+        let u = rim.abs().max(v_t.abs());
+        let vref = self.contact.rest_speed_mps;
+        let (mu, dmu) = smoothstep(u / vref);
+        let dmu_du = dmu / vref;
+        let (du_dw, du_dv) = if rim.abs() >= v_t.abs() {
+            (r * rim.signum(), 0.0)
+        } else {
+            (0.0, v_t.signum())
+        };
+        // Static symmetric patch (4.5) at rest, rolling model (4.9–4.14) in motion.
+        let fz_static = if mu < 1.0 {
+            contact::static_load(soil, wheel, entry)
+        } else {
+            0.0
+        };
+        let (roll, droll_ds) = if mu > 0.0 {
+            let a = ContactAngles::from_entry(soil, entry, slip);
+            let f0 = contact::rigid_forces(soil, wheel, a, slip);
+            let h = if slip > 0.999 { -1e-4 } else { 1e-4 };
+            let a1 = ContactAngles::from_entry(soil, entry, slip + h);
+            let f1 = contact::rigid_forces(soil, wheel, a1, slip + h);
+            (
+                f0,
+                [
+                    (f1.drawbar_pull_n - f0.drawbar_pull_n) / h,
+                    (f1.vertical_n - f0.vertical_n) / h,
+                    (f1.torque_nm - f0.torque_nm) / h,
+                ],
+            )
+        } else {
+            (WheelForces::default(), [0.0; 3])
+        };
+        let ft = mu * roll.drawbar_pull_n;
+        let fn_elastic = (1.0 - mu) * fz_static + mu * roll.vertical_n;
+        let c = self.contact.damping_n_s_per_m;
+        let fn_total = fn_elastic - c * v_n;
+        let clamped = fn_total <= 0.0;
+        let fnorm = fn_total.max(0.0);
+        let tq = mu * roll.torque_nm;
+        let base = [
+            roll.drawbar_pull_n,
+            roll.vertical_n - fz_static,
+            roll.torque_nm,
+        ];
+        let mut d_dv = [0.0; 3];
+        let mut d_dw = [0.0; 3];
+        for j in 0..3 {
+            d_dv[j] = mu * droll_ds[j] * ds_dv + base[j] * dmu_du * du_dv;
+            d_dw[j] = mu * droll_ds[j] * ds_drim * r + base[j] * dmu_du * du_dw;
+        }
+        if clamped {
+            d_dv[1] = 0.0;
+            d_dw[1] = 0.0;
+        }
+        let f_world = t * ft + n * fnorm;
+        let angles = if mu > 0.0 {
+            ContactAngles::from_entry(soil, entry, slip)
+        } else {
+            ContactAngles {
+                entry_rad: entry,
+                exit_rad: -entry,
+                max_stress_rad: 0.0,
+            }
+        };
+        Ok((
+            WheelContact {
+                in_contact: true,
+                sinkage_m: r - g.distance_m,
+                angles,
+                slip,
+                local: WheelForces {
+                    drawbar_pull_n: ft,
+                    vertical_n: fnorm,
+                    torque_nm: tq,
+                },
+                force_world_n: [f_world.x, f_world.y],
+                ground_slope_rad: (-n.x).atan2(n.y),
+                soil_index,
+            },
+            ContactJac {
+                t,
+                n,
+                d_dv,
+                d_dw,
+                damping: if clamped { 0.0 } else { c },
+            },
+        ))
+    }
+
+    /// Contacts of the three wheels at a state (no stepping).
+    pub fn contacts(
+        &self,
+        terrain: &Terrain,
+        wheel: &Wheel,
+        s: &DynState,
+    ) -> Result<[WheelContact; 3]> {
+        let k = self.kinematics(s);
+        let mut out = [WheelContact::NONE; 3];
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self
+                .wheel_contact(terrain, wheel, k.wheel[i], k.wheel_vel[i], s.omega[i])?
+                .0;
+        }
+        Ok(out)
+    }
+
+    /// Motor speed of wheel i: spin relative to its body (ω + φ̇_k).
+    pub fn motor_speed(&self, k: &Kinematics, s: &DynState, i: usize) -> f64 {
+        s.omega[i] + k.phid[WHEEL_BODY[i]]
+    }
+
+    /// One linearly implicit step of length `dt` at duties `duty` (percent). Returns the
+    /// contacts evaluated at the start of the step.
+    pub fn step(
+        &self,
+        terrain: &Terrain,
+        wheel: &Wheel,
+        duty: [f64; 3],
+        s: &mut DynState,
+        dt: f64,
+    ) -> Result<[WheelContact; 3]> {
+        let k = self.kinematics(s);
+        let mut contacts = [WheelContact::NONE; 3];
+        let mut jacs = [ContactJac::default(); 3];
+        for i in 0..3 {
+            let (c, cj) =
+                self.wheel_contact(terrain, wheel, k.wheel[i], k.wheel_vel[i], s.omega[i])?;
+            contacts[i] = c;
+            jacs[i] = cj;
+        }
+        // Pass 1: every motor on its (linear) torque–speed line; pass 2 holds the motors
+        // whose implicit torque left ±τs at the limit.
+        let mut clamp = [0.0; 3];
+        let mut du = self.solve_step(&k, s, &contacts, &jacs, duty, clamp, dt)?;
+        let ts = self.motor.stall_torque_nm;
+        let mut again = false;
+        for i in 0..3 {
+            let w_rel = self.motor_speed(&k, s, i);
+            let (tau, km) = motor_line(&self.motor, duty[i], w_rel);
+            let dw = du[4 + i] + du[2] + if WHEEL_BODY[i] == BOGIE { du[3] } else { 0.0 };
+            let tau_new = tau - km * dw;
+            if tau_new.abs() > ts {
+                clamp[i] = ts.copysign(tau_new);
+                again = true;
+            }
+        }
+        if again {
+            du = self.solve_step(&k, s, &contacts, &jacs, duty, clamp, dt)?;
+        }
+        for j in 0..4 {
+            s.qd[j] += du[j];
+            s.q[j] += s.qd[j] * dt;
+        }
+        for i in 0..3 {
+            s.omega[i] += du[4 + i];
+        }
+        Ok(contacts)
+    }
+
+    /// Assembles and solves (M − dt·∂f/∂u) Δu = dt·f for the velocity increment.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_step(
+        &self,
+        k: &Kinematics,
+        s: &DynState,
+        contacts: &[WheelContact; 3],
+        jacs: &[ContactJac; 3],
+        duty: [f64; 3],
+        clamp: [f64; 3],
+        dt: f64,
+    ) -> Result<SVector<f64, 7>> {
+        let mut m = SMatrix::<f64, 7, 7>::zeros();
+        let mut f = SVector::<f64, 7>::zeros();
+        let mut d = SMatrix::<f64, 7, 7>::zeros();
+        // Bodies: mass matrix, gravity, velocity-product terms (a = … − φ̇² c).
+        for b in 0..2 {
+            let j = point_jac(b, k.cg_off[b]);
+            let e = angle_row(b);
+            let mb = self.mass[b];
+            let mq = j.transpose() * j * mb + e * e.transpose() * self.inertia[b];
+            m.fixed_view_mut::<4, 4>(0, 0).add_assign(&mq);
+            let force =
+                Vector2::new(0.0, -mb * self.gravity) + k.cg_off[b] * (mb * k.phid[b].powi(2));
+            f.fixed_rows_mut::<4>(0)
+                .add_assign(&(j.transpose() * force));
+        }
+        for i in 0..3 {
+            let body = WHEEL_BODY[i];
+            let (c, cj) = (&contacts[i], &jacs[i]);
+            let j = point_jac(body, k.wheel_off[i]);
+            let e = angle_row(body);
+            let jt_t = j.transpose() * cj.t; // ∂v_t/∂q̇ as a column
+            let jt_n = j.transpose() * cj.n;
+            // Motor line, linear in ω (its slope is treated implicitly).
+            let w_rel = self.motor_speed(k, s, i);
+            let (tau, km) = if clamp[i] == 0.0 {
+                motor_line(&self.motor, duty[i], w_rel)
+            } else {
+                (clamp[i], 0.0)
+            };
+            let fw = Vector2::from(c.force_world_n);
+            f.fixed_rows_mut::<4>(0)
+                .add_assign(&(j.transpose() * fw + e * tau));
+            f[4 + i] = tau - c.local.torque_nm;
+            m[(4 + i, 4 + i)] = self.wheel_inertia;
+            // ∂Q/∂q̇ from wheel forces.
+            let dft_dv = cj.d_dv[0];
+            let dfn_dv = cj.d_dv[1];
+            let dq = jt_t * (jt_t.transpose() * dft_dv) + jt_n * (jt_t.transpose() * dfn_dv)
+                - jt_n * jt_n.transpose() * cj.damping
+                - e * e.transpose() * km;
+            d.fixed_view_mut::<4, 4>(0, 0).add_assign(&dq);
+            let dq_dw = jt_t * cj.d_dw[0] + jt_n * cj.d_dw[1] - e * km;
+            d.fixed_view_mut::<4, 1>(0, 4 + i).add_assign(&dq_dw);
+            let dg_dq = -e * km - jt_t * cj.d_dv[2];
+            d.fixed_view_mut::<1, 4>(4 + i, 0)
+                .add_assign(&dg_dq.transpose());
+            d[(4 + i, 4 + i)] += -km - cj.d_dw[2];
+        }
+        let a = m - d * dt;
+        let rhs = f * dt;
+        a.lu()
+            .solve(&rhs)
+            .ok_or_else(|| Error::NoSolution("dynamics: singular step matrix".into()))
+    }
+}

@@ -1,0 +1,19 @@
+//! Rocker-bogie plant (thesis 4.4–4.5): geometry and mass model, terrain and courses, wheel
+//! actuator, forward dynamics and the stepping API that the table builder, the node, the HIL
+//! plant and the bag replay drive.
+
+mod actuator;
+mod config;
+mod dynamics;
+pub mod geometry;
+mod sim;
+pub mod terrain;
+
+pub use actuator::{Actuator, ActuatorConfig, ActuatorStatus};
+pub use config::{RoverConfig, DEFAULT_ROVER_YAML};
+pub use dynamics::{
+    ContactParams, DynState, Dynamics, WheelContact, BOGIE, ROCKER_CHASSIS, WHEEL_BODY,
+};
+pub use geometry::{Geometry, MassModel, Masses, StaticLoads};
+pub use sim::{run, Drive, Plant, PlantState, RunMetrics, RunResult, Setup, Start, WheelState};
+pub use terrain::Terrain;

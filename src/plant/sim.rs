@@ -1,0 +1,658 @@
+//! Stepping API and batch runs of the plant (thesis 4.5.1, Fig. 4.15): initial static
+//! equilibrium, duty and wheel commands, per-step outputs and run metrics.
+
+use nalgebra::Vector2;
+use serde::Serialize;
+
+use super::actuator::{Actuator, ActuatorStatus};
+use super::config::RoverConfig;
+use super::dynamics::{DynState, Dynamics, WheelContact};
+use super::geometry::{self, MassModel, StaticLoads};
+use super::terrain::Terrain;
+use crate::error::{in_range, positive, Error, Result};
+use crate::physics::contact::{self, ContactAngles, Wheel};
+use crate::physics::motor::MotorOutput;
+use crate::physics::Motor;
+
+/// Initial motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Start {
+    /// At rest in static equilibrium (thesis Fig. 4.18).
+    Rest,
+    /// Rolling at the steady speed of the commanded duty, zero slip (Figs 4.19–4.23).
+    Moving,
+}
+
+/// How the drive is commanded.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub enum Drive {
+    /// PWM duty, percent, all wheels.
+    Duty(f64),
+    /// Target speed, m/s: the duty comes from feed-forward on the static loads.
+    Speed(f64),
+}
+
+/// Run options.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Setup {
+    pub radius_m: f64,
+    /// Width; `None` takes the actuator's coupling curve.
+    pub width_m: Option<f64>,
+    pub dt_s: f64,
+    pub start: Start,
+    pub drive: Drive,
+}
+
+impl Default for Setup {
+    /// The thesis sample simulation: r = 0.15 m, 50 % duty, 1 ms, from rest.
+    fn default() -> Self {
+        Setup {
+            radius_m: 0.15,
+            width_m: None,
+            dt_s: 0.001,
+            start: Start::Rest,
+            drive: Drive::Duty(50.0),
+        }
+    }
+}
+
+/// One wheel's outputs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WheelState {
+    pub centre_m: [f64; 2],
+    pub velocity_mps: [f64; 2],
+    pub omega_rad_s: f64,
+    pub duty_pct: f64,
+    pub in_contact: bool,
+    pub sinkage_m: f64,
+    pub angles: ContactAngles,
+    pub slip: f64,
+    pub drawbar_pull_n: f64,
+    pub normal_force_n: f64,
+    pub soil_torque_nm: f64,
+    pub force_world_n: [f64; 2],
+    pub ground_slope_deg: f64,
+    pub motor: MotorOutput,
+    /// Effective ground pressure F_n/(r·b) (appendix), Pa.
+    pub egp_pa: f64,
+}
+
+/// Outputs of one step.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlantState {
+    pub time_s: f64,
+    pub pivot_b_m: [f64; 2],
+    pub pivot_a_m: [f64; 2],
+    /// Pitch of the rocker+chassis (4.37), degrees, nose up positive.
+    pub pitch_deg: f64,
+    /// Bogie angle relative to the rocker, degrees.
+    pub bogie_deg: f64,
+    pub cg_m: [f64; 2],
+    pub wheels: [WheelState; 3],
+    pub radius_m: f64,
+    pub width_m: f64,
+    pub actuator: ActuatorStatus,
+    /// Electrical input of the three motors, W.
+    pub power_w: f64,
+}
+
+/// Run metrics.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunMetrics {
+    pub duration_s: f64,
+    pub dt_s: f64,
+    pub distance_m: f64,
+    pub mean_speed_mps: f64,
+    pub mean_slip: [f64; 3],
+    pub max_slip: [f64; 3],
+    /// Net electrical energy drawn by the motors, J.
+    pub energy_j: f64,
+    pub mean_power_w: f64,
+    pub mean_egp_pa: f64,
+    pub stuck: bool,
+    pub final_pitch_deg: f64,
+    pub duty_pct: [f64; 3],
+}
+
+#[derive(Debug, Clone, Default)]
+struct Accum {
+    steps: u64,
+    slip_sum: [f64; 3],
+    slip_n: [u64; 3],
+    slip_max: [f64; 3],
+    energy: f64,
+    egp_sum: f64,
+    egp_n: u64,
+    slipping_since: Option<f64>,
+    stuck_slip: bool,
+    /// (t, x_B) every 0.1 s, for the no-progress test.
+    track: Vec<(f64, f64)>,
+}
+
+/// Seconds of sustained slip ≥ 0.9 (all wheels) or of progress < 5 mm that count as stuck.
+const STUCK_WINDOW_S: f64 = 2.0;
+
+/// The plant: model, terrain, actuator and state.
+#[derive(Debug, Clone)]
+pub struct Plant {
+    dynamics: Dynamics,
+    mass_model: MassModel,
+    terrain: Terrain,
+    actuator: Actuator,
+    width_override: Option<f64>,
+    state: DynState,
+    duty: [f64; 3],
+    dt: f64,
+    time: f64,
+    x0: f64,
+    out: PlantState,
+    acc: Accum,
+    static_loads: StaticLoads,
+}
+
+fn v2(p: Vector2<f64>) -> [f64; 2] {
+    [p.x, p.y]
+}
+
+impl Plant {
+    /// Builds the plant in static equilibrium (static loads 4.52–4.57, static sinkage 4.5),
+    /// validating every input before anything runs.
+    pub fn new(config: RoverConfig, terrain: Terrain, setup: Setup) -> Result<Plant> {
+        config.validate()?;
+        let actuator = Actuator::new(config.actuator.clone(), setup.radius_m)?;
+        let width_override = match setup.width_m {
+            Some(w) => Some(in_range("wheel width_m", w, 0.01, 2.0)?),
+            None => None,
+        };
+        positive("dt_s", setup.dt_s)?;
+        let mass_model = config.geometry.mass_model(&config.masses)?;
+        let dynamics = Dynamics::new(
+            &mass_model,
+            config.gravity_mps2,
+            config.wheel_spin_inertia_kgm2,
+            config.contact.clone(),
+            config.motor.clone(),
+        );
+        let wheel = Wheel::new(setup.radius_m, width_override.unwrap_or(actuator.width_m()))?;
+        let (state, loads, thetas) = static_pose(&dynamics, &mass_model, &terrain, &wheel)?;
+        let mut plant = Plant {
+            dynamics,
+            mass_model,
+            terrain,
+            actuator,
+            width_override,
+            state,
+            duty: [0.0; 3],
+            dt: setup.dt_s,
+            time: 0.0,
+            x0: state.q[0],
+            out: empty_state(),
+            acc: Accum::default(),
+            static_loads: loads,
+        };
+        plant.check_step(&thetas)?;
+        let duty = match setup.drive {
+            Drive::Duty(d) => [Motor::check_duty(d)?; 3],
+            Drive::Speed(v) => plant.duty_for_speed(in_range("speed_mps", v, -2.0, 2.0)?)?,
+        };
+        plant.set_duty(duty)?;
+        if setup.start == Start::Moving {
+            let (v, slips) = plant.steady_speed(duty)?;
+            plant.state.qd[0] = v;
+            for (i, s) in slips.iter().enumerate() {
+                plant.state.omega[i] = v / (wheel.radius_m * (1.0 - s));
+            }
+        }
+        plant.out = plant.observe(&plant.contacts()?);
+        Ok(plant)
+    }
+
+    /// Stability criterion: dt·√(k_z/m_w) ≤ 0.5 for every wheel, with k_z the soil's vertical
+    /// stiffness dW/dz at the static sinkage and m_w = W/g the mass the wheel carries.
+    fn check_step(&self, thetas: &[f64; 3]) -> Result<()> {
+        let wheel = self.wheel();
+        let mut limit = f64::INFINITY;
+        for (i, th) in thetas.iter().enumerate() {
+            let soil = self.terrain.soil_at(self.kin().wheel[i].x);
+            let h = 1e-5;
+            let dw = contact::static_load(soil, &wheel, th + h)
+                - contact::static_load(soil, &wheel, th - h);
+            let dz = wheel.radius_m * ((th - h).cos() - (th + h).cos());
+            let k = dw / dz;
+            let m = self.static_loads.wheel_n[i] / self.dynamics.gravity;
+            if k > 0.0 && m > 0.0 {
+                limit = limit.min(0.5 / (k / m).sqrt());
+            }
+        }
+        if self.dt > limit.min(0.02) {
+            return Err(Error::InvalidParameter {
+                what: "dt_s".into(),
+                value: self.dt,
+                reason: format!(
+                    "step too large for stability: need dt ≤ {:.4} s (dt·√(k_z/m_wheel) ≤ 0.5 \
+                     with the soil's vertical stiffness at the static sinkage, and at most 0.02 s)",
+                    limit.min(0.02)
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// Duties giving `speed_mps` on flat ground (feed-forward): each wheel at the slip where
+    /// its drawbar pull vanishes under its static load, and the motor torque that balances
+    /// the soil torque there.
+    pub fn duty_for_speed(&self, speed_mps: f64) -> Result<[f64; 3]> {
+        let wheel = self.wheel();
+        let mut out = [0.0; 3];
+        for (i, d) in out.iter_mut().enumerate() {
+            let (s, t) = self.self_propelled(i)?;
+            let omega = speed_mps / (wheel.radius_m * (1.0 - s));
+            *d = self.dynamics.motor.duty_for(t * speed_mps.signum(), omega);
+        }
+        Ok(out)
+    }
+
+    /// Steady speed and per-wheel slip at the given duties (mean over wheels).
+    fn steady_speed(&self, duty: [f64; 3]) -> Result<(f64, [f64; 3])> {
+        let wheel = self.wheel();
+        let wn = self.dynamics.motor.no_load_speed_rad_s();
+        let mut v_sum = 0.0;
+        let mut slips = [0.0; 3];
+        for (i, sl) in slips.iter_mut().enumerate() {
+            let (s, t) = self.self_propelled(i)?;
+            *sl = s;
+            // Motor torque falls with speed: bisection for τ(ω) = T.
+            let (mut lo, mut hi) = (0.0, wn);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if self.dynamics.motor.torque(duty[i], mid) > t {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            v_sum += 0.5 * (lo + hi) * wheel.radius_m * (1.0 - s);
+        }
+        Ok((v_sum / 3.0, slips))
+    }
+
+    /// Slip at which wheel i's drawbar pull vanishes under its static load, and its torque.
+    fn self_propelled(&self, i: usize) -> Result<(f64, f64)> {
+        let wheel = self.wheel();
+        let soil = self.terrain.soil_at(self.kin().wheel[i].x);
+        let load = self.static_loads.wheel_n[i];
+        let pull = |s: f64| contact::rigid_equilibrium(soil, &wheel, load, s).map(|e| e.forces);
+        let hi = 0.95;
+        if pull(hi)?.drawbar_pull_n <= 0.0 {
+            return Ok((hi, pull(hi)?.torque_nm));
+        }
+        let mut conv = roots::SimpleConvergency {
+            eps: 1e-7,
+            max_iter: 60,
+        };
+        let s = roots::find_root_brent(
+            -0.5,
+            hi,
+            |s| pull(s).map_or(f64::NAN, |f| f.drawbar_pull_n),
+            &mut conv,
+        )
+        .map_err(|e| Error::NoSolution(format!("self-propelled slip of wheel {}: {e:?}", i + 1)))?;
+        Ok((s, pull(s)?.torque_nm))
+    }
+
+    fn kin(&self) -> super::dynamics::Kinematics {
+        self.dynamics.kinematics(&self.state)
+    }
+
+    /// Current wheel shape.
+    pub fn wheel(&self) -> Wheel {
+        Wheel {
+            radius_m: self.actuator.radius_m(),
+            width_m: self.width_override.unwrap_or(self.actuator.width_m()),
+        }
+    }
+
+    fn contacts(&self) -> Result<[WheelContact; 3]> {
+        self.dynamics
+            .contacts(&self.terrain, &self.wheel(), &self.state)
+    }
+
+    /// Sets the PWM duty of each wheel, percent (−100..100).
+    pub fn set_duty(&mut self, duty: [f64; 3]) -> Result<()> {
+        for d in duty {
+            Motor::check_duty(d)?;
+        }
+        self.duty = duty;
+        Ok(())
+    }
+
+    pub fn duty(&self) -> [f64; 3] {
+        self.duty
+    }
+
+    /// Commands the wheel radius (all wheels); the width follows the coupling curve.
+    pub fn command_wheel(&mut self, radius_m: f64) -> Result<()> {
+        self.actuator.command(radius_m)
+    }
+
+    /// The wheel actuator (status, target).
+    pub fn actuator(&self) -> &Actuator {
+        &self.actuator
+    }
+
+    /// Marks the wheel actuator faulted (HIL fault injection).
+    pub fn set_actuator_fault(&mut self, faulted: bool) {
+        self.actuator.set_fault(faulted);
+    }
+
+    pub fn terrain(&self) -> &Terrain {
+        &self.terrain
+    }
+
+    pub fn mass_model(&self) -> &MassModel {
+        &self.mass_model
+    }
+
+    /// Static loads of the initial equilibrium, N.
+    pub fn static_loads(&self) -> StaticLoads {
+        self.static_loads
+    }
+
+    pub fn dt_s(&self) -> f64 {
+        self.dt
+    }
+
+    pub fn time_s(&self) -> f64 {
+        self.time
+    }
+
+    /// Generalised state (for checkpoints and tests).
+    pub fn dyn_state(&self) -> DynState {
+        self.state
+    }
+
+    /// Advances one step; a diverging step is an error naming the time and cause.
+    pub fn step(&mut self) -> Result<&PlantState> {
+        let wheel = self.wheel();
+        let contacts = self
+            .dynamics
+            .step(&self.terrain, &wheel, self.duty, &mut self.state, self.dt)
+            .map_err(|e| self.diverged(&e.to_string()))?;
+        self.actuator.step(self.dt);
+        let obs = self.observe(&contacts);
+        self.time += self.dt;
+        self.accumulate(&obs);
+        self.out = obs;
+        self.check_finite()?;
+        Ok(&self.out)
+    }
+
+    fn diverged(&self, why: &str) -> Error {
+        Error::NoSolution(format!(
+            "simulation diverged at t = {:.3} s: {why} (try a smaller dt_s)",
+            self.time
+        ))
+    }
+
+    fn check_finite(&self) -> Result<()> {
+        let s = &self.state;
+        let all = s.q.iter().chain(s.qd.iter()).chain(s.omega.iter());
+        if all.clone().any(|v| !v.is_finite()) {
+            return Err(self.diverged("non-finite state"));
+        }
+        if s.q[2].abs() > 1.3 || s.q[3].abs() > 1.3 {
+            return Err(self.diverged("the rover tipped over (pitch or bogie angle beyond 75°)"));
+        }
+        if s.qd[0].abs() > 20.0 || s.qd[1].abs() > 20.0 || s.omega.iter().any(|w| w.abs() > 200.0) {
+            return Err(self.diverged("speeds beyond 20 m/s or 200 rad/s"));
+        }
+        Ok(())
+    }
+
+    fn observe(&self, contacts: &[WheelContact; 3]) -> PlantState {
+        let k = self.kin();
+        let wheel = self.wheel();
+        let mut wheels = [empty_wheel(); 3];
+        let mut power = 0.0;
+        for i in 0..3 {
+            let c = &contacts[i];
+            let motor = self
+                .dynamics
+                .motor
+                .output(self.duty[i], self.dynamics.motor_speed(&k, &self.state, i));
+            power += motor.power_w;
+            wheels[i] = WheelState {
+                centre_m: v2(k.wheel[i]),
+                velocity_mps: v2(k.wheel_vel[i]),
+                omega_rad_s: self.state.omega[i],
+                duty_pct: self.duty[i],
+                in_contact: c.in_contact,
+                sinkage_m: c.sinkage_m,
+                angles: c.angles,
+                slip: c.slip,
+                drawbar_pull_n: c.local.drawbar_pull_n,
+                normal_force_n: c.local.vertical_n,
+                soil_torque_nm: c.local.torque_nm,
+                force_world_n: c.force_world_n,
+                ground_slope_deg: c.ground_slope_rad.to_degrees(),
+                motor,
+                egp_pa: c.local.vertical_n / (wheel.radius_m * wheel.width_m),
+            };
+        }
+        let m = self.dynamics.masses();
+        let cg = (k.cg[0] * m[0] + k.cg[1] * m[1]) / (m[0] + m[1]);
+        PlantState {
+            time_s: self.time,
+            pivot_b_m: v2(k.pivot_b),
+            pivot_a_m: v2(k.pivot_a),
+            pitch_deg: self.state.q[2].to_degrees(),
+            bogie_deg: self.state.q[3].to_degrees(),
+            cg_m: v2(cg),
+            wheels,
+            radius_m: wheel.radius_m,
+            width_m: wheel.width_m,
+            actuator: self.actuator.status(),
+            power_w: power,
+        }
+    }
+
+    fn accumulate(&mut self, o: &PlantState) {
+        let a = &mut self.acc;
+        a.steps += 1;
+        a.energy += o.power_w * self.dt;
+        let mut all_slipping = true;
+        for (i, w) in o.wheels.iter().enumerate() {
+            if w.in_contact {
+                a.slip_sum[i] += w.slip;
+                a.slip_n[i] += 1;
+                a.egp_sum += w.egp_pa;
+                a.egp_n += 1;
+            }
+            if a.steps == 1 || w.slip > a.slip_max[i] {
+                a.slip_max[i] = w.slip;
+            }
+            all_slipping &= w.slip >= 0.9;
+        }
+        if all_slipping {
+            let since = *a.slipping_since.get_or_insert(self.time);
+            a.stuck_slip |= self.time - since >= STUCK_WINDOW_S;
+        } else {
+            a.slipping_since = None;
+        }
+        let last_t = a.track.last().map_or(f64::NEG_INFINITY, |p| p.0);
+        if self.time - last_t >= 0.1 - 1e-9 {
+            a.track.push((self.time, o.pivot_b_m[0]));
+        }
+    }
+
+    /// Outputs of the last step (or of the initial state).
+    pub fn state(&self) -> &PlantState {
+        &self.out
+    }
+
+    /// Metrics over the steps taken so far.
+    pub fn metrics(&self) -> RunMetrics {
+        let a = &self.acc;
+        let t = self.time.max(1e-12);
+        let distance = self.out.pivot_b_m[0] - self.x0;
+        let mean = |i: usize| a.slip_sum[i] / (a.slip_n[i].max(1) as f64);
+        let driving = self.duty.iter().any(|d| d.abs() > 1.0);
+        let no_progress = driving
+            && self.time >= STUCK_WINDOW_S
+            && a.track.last().is_some_and(|&(tl, xl)| {
+                a.track
+                    .iter()
+                    .rev()
+                    .find(|p| tl - p.0 >= STUCK_WINDOW_S - 1e-9)
+                    .is_some_and(|p| (xl - p.1).abs() < 0.005)
+            });
+        RunMetrics {
+            duration_s: self.time,
+            dt_s: self.dt,
+            distance_m: distance,
+            mean_speed_mps: distance / t,
+            mean_slip: [mean(0), mean(1), mean(2)],
+            max_slip: a.slip_max,
+            energy_j: a.energy,
+            mean_power_w: a.energy / t,
+            mean_egp_pa: a.egp_sum / (a.egp_n.max(1) as f64),
+            stuck: a.stuck_slip || no_progress,
+            final_pitch_deg: self.out.pitch_deg,
+            duty_pct: self.duty,
+        }
+    }
+}
+
+/// Result of a batch run.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunResult {
+    pub metrics: RunMetrics,
+    /// Outputs every `record_every_s` (empty when not recorded).
+    pub trace: Vec<PlantState>,
+}
+
+/// Runs `plant` for `duration_s`, recording outputs every `record_every_s` if given.
+pub fn run(plant: &mut Plant, duration_s: f64, record_every_s: Option<f64>) -> Result<RunResult> {
+    positive("duration_s", duration_s)?;
+    let steps = (duration_s / plant.dt_s()).round().max(1.0) as u64;
+    let every = record_every_s.map(|e| ((e / plant.dt_s()).round() as u64).max(1));
+    let mut trace = Vec::new();
+    if every.is_some() {
+        trace.push(plant.state().clone());
+    }
+    for n in 1..=steps {
+        let s = plant.step()?;
+        if every.is_some_and(|e| n % e == 0 || n == steps) {
+            trace.push(s.clone());
+        }
+    }
+    Ok(RunResult {
+        metrics: plant.metrics(),
+        trace,
+    })
+}
+
+/// Static equilibrium pose: wheel centres at the static sinkage of the static loads, linkage
+/// closed by (4.31–4.34), iterated until the loads match the pose. Returns the state, the
+/// loads and the static contact angles.
+fn static_pose(
+    dynamics: &Dynamics,
+    mm: &MassModel,
+    terrain: &Terrain,
+    wheel: &Wheel,
+) -> Result<(DynState, StaticLoads, [f64; 3])> {
+    let links = mm.links_m;
+    let g = dynamics.gravity;
+    let nominal = mm.wheels_m;
+    let mut depth = [0.0; 3];
+    let mut state = DynState {
+        q: [mm.bogie_pivot_m[0], mm.bogie_pivot_m[1], 0.0, 0.0],
+        qd: [0.0; 4],
+        omega: [0.0; 3],
+    };
+    let mut loads = None;
+    let mut thetas = [0.0; 3];
+    let offs = dynamics.wheel_offsets();
+    for _ in 0..4 {
+        // Centre heights: ground + radius − static sinkage (vertical on the run-in).
+        let y = |x: f64, i: usize| terrain.height(x) + wheel.radius_m - depth[i];
+        let x1 = nominal[0][0];
+        let w1 = Vector2::new(x1, y(x1, 0));
+        let mut x2 = nominal[1][0];
+        for _ in 0..3 {
+            let dy: f64 = y(x2, 1) - w1.y;
+            x2 = w1.x + (links.w1_w2.powi(2) - dy * dy).max(0.0).sqrt();
+        }
+        let w2 = Vector2::new(x2, y(x2, 1));
+        let b = geometry::circle_intersection(w1, links.b_w1, w2, links.b_w2)?;
+        let mut x3 = nominal[2][0];
+        for _ in 0..3 {
+            let dy: f64 = y(x3, 2) - b.y;
+            x3 = b.x + (links.b_w3.powi(2) - dy * dy).max(0.0).sqrt();
+        }
+        let w3 = Vector2::new(x3, y(x3, 2));
+        let (_b, _a) = geometry::close_linkage(&links, [w1, w2, w3])?;
+        let ang = |v: Vector2<f64>| v.y.atan2(v.x);
+        let th1 = ang(w3 - b) - ang(offs[2]);
+        let phi_b = ang(w2 - w1) - ang(offs[1] - offs[0]);
+        state.q = [b.x, b.y, th1, phi_b - th1];
+        let k = dynamics.kinematics(&state);
+        let m = dynamics.masses();
+        let l = geometry::static_loads(
+            [k.wheel[0].x, k.wheel[1].x, k.wheel[2].x],
+            b.x,
+            (m[1], k.cg[1].x),
+            (m[0], k.cg[0].x),
+            g,
+        )?;
+        for i in 0..3 {
+            let soil = terrain.soil_at(k.wheel[i].x);
+            thetas[i] = contact::static_contact_angle(soil, wheel, l.wheel_n[i])?;
+            depth[i] = contact::sinkage_from_entry(wheel.radius_m, thetas[i]);
+        }
+        loads = Some(l);
+    }
+    let loads = loads.ok_or_else(|| Error::NoSolution("static pose".into()))?;
+    Ok((state, loads, thetas))
+}
+
+fn empty_wheel() -> WheelState {
+    WheelState {
+        centre_m: [0.0; 2],
+        velocity_mps: [0.0; 2],
+        omega_rad_s: 0.0,
+        duty_pct: 0.0,
+        in_contact: false,
+        sinkage_m: 0.0,
+        angles: ContactAngles::NONE,
+        slip: 0.0,
+        drawbar_pull_n: 0.0,
+        normal_force_n: 0.0,
+        soil_torque_nm: 0.0,
+        force_world_n: [0.0; 2],
+        ground_slope_deg: 0.0,
+        motor: MotorOutput {
+            torque_nm: 0.0,
+            current_a: 0.0,
+            power_w: 0.0,
+        },
+        egp_pa: 0.0,
+    }
+}
+
+fn empty_state() -> PlantState {
+    PlantState {
+        time_s: 0.0,
+        pivot_b_m: [0.0; 2],
+        pivot_a_m: [0.0; 2],
+        pitch_deg: 0.0,
+        bogie_deg: 0.0,
+        cg_m: [0.0; 2],
+        wheels: [empty_wheel(); 3],
+        radius_m: 0.0,
+        width_m: 0.0,
+        actuator: ActuatorStatus::Idle,
+        power_w: 0.0,
+    }
+}

@@ -1,0 +1,417 @@
+//! Ground profiles and courses: height, slope and soil as functions of x (thesis 4.5.2).
+//!
+//! Specs: `flat`, `slope:DEG` (flat run-in to x = 1.2 m then an incline, as the appendix),
+//! `bump:HEIGHT[:LENGTH]` (half-sine obstacle from x = 1.2 m, default length 1.2 m),
+//! `points:x,y;x,y;…` (piecewise-linear). A course (`config/courses/*.yaml`) chains segments,
+//! each with its own profile (relative to its start) and soil; segments must touch exactly.
+
+use nalgebra::Vector2;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+use crate::error::{Error, Result};
+use crate::physics::Soil;
+
+/// Where the incline or bump of a single-profile spec starts (appendix: Ground_x = 1.2 m).
+pub const RUN_IN_M: f64 = 1.2;
+/// Terrain start (behind the rover) and end of a single-profile spec, m.
+const SPEC_START_M: f64 = -5.0;
+const SPEC_END_M: f64 = 60.0;
+/// Sampling of curved profiles, m (the appendix samples at 1 cm).
+const SAMPLE_M: f64 = 0.01;
+const TOUCH_TOL_M: f64 = 1e-9;
+
+/// A piecewise-linear ground with soils by x.
+#[derive(Debug, Clone)]
+pub struct Terrain {
+    /// Ground vertices, x strictly increasing; flat beyond both ends.
+    pts: Vec<Vector2<f64>>,
+    /// (start_m, end_m, soil index) per segment, contiguous.
+    segments: Vec<(f64, f64, usize)>,
+    soils: Vec<Soil>,
+    pub name: String,
+}
+
+/// Closest ground point to a wheel centre.
+#[derive(Debug, Clone, Copy)]
+pub struct GroundContact {
+    pub point: Vector2<f64>,
+    /// Distance from the centre to the ground, m.
+    pub distance_m: f64,
+    /// Outward unit normal of the ground at the contact (towards the wheel centre).
+    pub normal: Vector2<f64>,
+}
+
+/// One course segment as written in YAML.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SegmentSpec {
+    pub start_m: f64,
+    pub end_m: f64,
+    /// Profile spec relative to the segment start (`flat`, `slope:DEG`, `bump:H[:L]`,
+    /// `points:…`).
+    pub profile: String,
+    /// Built-in soil name or soil file (relative to the course file).
+    pub soil: String,
+}
+
+/// A course file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CourseSpec {
+    pub name: String,
+    pub segments: Vec<SegmentSpec>,
+}
+
+/// Profile shapes, relative to a segment's start (x from 0, y from 0).
+#[derive(Debug, Clone, PartialEq)]
+enum Shape {
+    Flat,
+    Slope { deg: f64 },
+    Bump { height: f64, length: f64 },
+    Points(Vec<(f64, f64)>),
+}
+
+fn parse_shape(spec: &str) -> Result<Shape> {
+    let bad = |why: &str| Error::InvalidParameter {
+        what: format!("terrain '{spec}'"),
+        value: f64::NAN,
+        reason: why.to_string(),
+    };
+    let num = |s: &str, what: &str| -> Result<f64> {
+        s.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| bad(&format!("{what} '{s}' is not a number")))
+    };
+    let mut parts = spec.trim().splitn(2, ':');
+    let kind = parts.next().unwrap_or("");
+    let rest = parts.next();
+    match (kind, rest) {
+        ("flat", None) => Ok(Shape::Flat),
+        ("slope", Some(d)) => {
+            let deg = num(d, "slope angle")?;
+            if deg.abs() >= 60.0 {
+                return Err(bad("slope must be within ±60°"));
+            }
+            Ok(Shape::Slope { deg })
+        }
+        ("bump", Some(args)) => {
+            let mut it = args.split(':');
+            let height = num(it.next().unwrap_or(""), "bump height")?;
+            let length = match it.next() {
+                Some(l) => num(l, "bump length")?,
+                None => RUN_IN_M,
+            };
+            if length <= 0.0 || height.abs() > length {
+                return Err(bad("bump length must be positive and at least its height"));
+            }
+            Ok(Shape::Bump { height, length })
+        }
+        ("points", Some(list)) => {
+            let mut pts = Vec::new();
+            for pair in list.split(';').filter(|p| !p.trim().is_empty()) {
+                let mut xy = pair.split(',');
+                let x = num(xy.next().unwrap_or(""), "x")?;
+                let y = num(xy.next().unwrap_or(""), "y")?;
+                pts.push((x, y));
+            }
+            if pts.len() < 2 || pts.windows(2).any(|w| w[1].0 <= w[0].0) {
+                return Err(bad("points need at least two vertices with increasing x"));
+            }
+            Ok(Shape::Points(pts))
+        }
+        _ => Err(bad(
+            "expected flat, slope:DEG, bump:HEIGHT[:LENGTH] or points:x,y;x,y;…",
+        )),
+    }
+}
+
+/// Appends the vertices of `shape` over [x0, x0 + len] starting at height y0.
+fn append_shape(pts: &mut Vec<Vector2<f64>>, shape: &Shape, x0: f64, len: f64, y0: f64) {
+    let mut push = |x: f64, y: f64| {
+        if pts.last().is_none_or(|p| x > p.x + 1e-12) {
+            pts.push(Vector2::new(x, y));
+        }
+    };
+    match shape {
+        Shape::Flat => {
+            push(x0, y0);
+            push(x0 + len, y0);
+        }
+        Shape::Slope { deg } => {
+            push(x0, y0);
+            push(x0 + len, y0 + len * deg.to_radians().tan());
+        }
+        Shape::Bump { height, length } => {
+            let n = (length / SAMPLE_M).ceil().max(2.0) as usize;
+            let l = length.min(len);
+            for i in 0..=n {
+                let x = l * i as f64 / n as f64;
+                push(
+                    x0 + x,
+                    y0 + height * (std::f64::consts::PI * x / length).sin(),
+                );
+            }
+            push(x0 + len, pts_last_y(l, *height, *length, y0));
+        }
+        Shape::Points(list) => {
+            push(x0, y0);
+            let mut last = y0;
+            for &(x, y) in list.iter().filter(|(x, _)| *x > 0.0 && *x <= len) {
+                push(x0 + x, y0 + y);
+                last = y0 + y;
+            }
+            push(x0 + len, last);
+        }
+    }
+}
+
+fn pts_last_y(l: f64, h: f64, length: f64, y0: f64) -> f64 {
+    y0 + h * (std::f64::consts::PI * l / length).sin()
+}
+
+impl Terrain {
+    /// A single-profile terrain from a spec string on one soil.
+    pub fn from_spec(spec: &str, soil: Soil) -> Result<Terrain> {
+        let shape = parse_shape(spec)?;
+        let mut pts = Vec::new();
+        match &shape {
+            Shape::Flat => append_shape(
+                &mut pts,
+                &shape,
+                SPEC_START_M,
+                SPEC_END_M - SPEC_START_M,
+                0.0,
+            ),
+            Shape::Points(_) => append_shape(&mut pts, &shape, 0.0, SPEC_END_M, 0.0),
+            _ => {
+                append_shape(
+                    &mut pts,
+                    &Shape::Flat,
+                    SPEC_START_M,
+                    RUN_IN_M - SPEC_START_M,
+                    0.0,
+                );
+                append_shape(&mut pts, &shape, RUN_IN_M, SPEC_END_M - RUN_IN_M, 0.0);
+            }
+        }
+        if let Shape::Points(list) = &shape {
+            // Absolute points: the ground is flat before the first vertex.
+            pts.clear();
+            pts.push(Vector2::new(SPEC_START_M.min(list[0].0 - 1.0), list[0].1));
+            pts.extend(list.iter().map(|&(x, y)| Vector2::new(x, y)));
+        }
+        Ok(Terrain {
+            pts,
+            segments: vec![(f64::NEG_INFINITY, f64::INFINITY, 0)],
+            soils: vec![soil],
+            name: spec.to_string(),
+        })
+    }
+
+    /// Reads a course file; soils named by path are resolved relative to it.
+    pub fn from_course_file(path: &Path) -> Result<Terrain> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        Terrain::from_course_str(&text, path)
+    }
+
+    /// Parses and validates a course (contiguous segments, valid profiles and soils).
+    pub fn from_course_str(text: &str, origin: &Path) -> Result<Terrain> {
+        let spec: CourseSpec = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        let cfg_err = |i: usize, msg: String| Error::Config {
+            file: origin.to_path_buf(),
+            line: line_of_nth(text, "start_m", i),
+            msg: format!("segments[{i}]: {msg}"),
+        };
+        if spec.segments.is_empty() {
+            return Err(Error::Config {
+                file: origin.to_path_buf(),
+                line: None,
+                msg: "segments: a course needs at least one segment".into(),
+            });
+        }
+        let base: PathBuf = origin.parent().map(Path::to_path_buf).unwrap_or_default();
+        let mut pts: Vec<Vector2<f64>> = Vec::new();
+        let mut segments = Vec::new();
+        let mut soils: Vec<Soil> = Vec::new();
+        let mut y = 0.0;
+        for (i, seg) in spec.segments.iter().enumerate() {
+            if !(seg.start_m.is_finite() && seg.end_m.is_finite() && seg.end_m > seg.start_m) {
+                return Err(cfg_err(
+                    i,
+                    format!(
+                        "end_m ({}) must be greater than start_m ({})",
+                        seg.end_m, seg.start_m
+                    ),
+                ));
+            }
+            if let Some(&(_, prev_end, _)) = segments.last() {
+                let gap: f64 = seg.start_m - prev_end;
+                if gap > TOUCH_TOL_M {
+                    return Err(cfg_err(
+                        i,
+                        format!(
+                            "gap of {gap:.4} m between the previous segment's end_m ({prev_end}) \
+                         and start_m ({})",
+                            seg.start_m
+                        ),
+                    ));
+                }
+                if gap < -TOUCH_TOL_M {
+                    return Err(cfg_err(
+                        i,
+                        format!(
+                            "overlaps the previous segment by {:.4} m (previous end_m {prev_end}, \
+                         start_m {})",
+                            -gap, seg.start_m
+                        ),
+                    ));
+                }
+            }
+            let shape =
+                parse_shape(&seg.profile).map_err(|e| cfg_err(i, format!("profile: {e}")))?;
+            let soil_path = base.join(&seg.soil);
+            let soil = if Soil::builtin_names().contains(&seg.soil.as_str()) || !soil_path.exists()
+            {
+                Soil::resolve(&seg.soil)
+            } else {
+                Soil::from_file(&soil_path)
+            }
+            .map_err(|e| cfg_err(i, format!("soil: {e}")))?;
+            let idx = match soils.iter().position(|s| *s == soil) {
+                Some(k) => k,
+                None => {
+                    soils.push(soil);
+                    soils.len() - 1
+                }
+            };
+            let len = seg.end_m - seg.start_m;
+            append_shape(&mut pts, &shape, seg.start_m, len, y);
+            y = pts.last().map_or(y, |p| p.y);
+            segments.push((seg.start_m, seg.end_m, idx));
+        }
+        Ok(Terrain {
+            pts,
+            segments,
+            soils,
+            name: spec.name,
+        })
+    }
+
+    /// Ground vertices (for plots).
+    pub fn vertices(&self) -> &[Vector2<f64>] {
+        &self.pts
+    }
+
+    /// Ground height at x, m.
+    pub fn height(&self, x: f64) -> f64 {
+        let i = self.pts.partition_point(|p| p.x <= x);
+        match (
+            i.checked_sub(1).and_then(|k| self.pts.get(k)),
+            self.pts.get(i),
+        ) {
+            (Some(a), Some(b)) => a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x),
+            (Some(a), None) => a.y,
+            (None, Some(b)) => b.y,
+            (None, None) => 0.0,
+        }
+    }
+
+    /// Ground slope angle at x, radians.
+    pub fn slope_rad(&self, x: f64) -> f64 {
+        let i = self.pts.partition_point(|p| p.x <= x);
+        match (
+            i.checked_sub(1).and_then(|k| self.pts.get(k)),
+            self.pts.get(i),
+        ) {
+            (Some(a), Some(b)) => (b.y - a.y).atan2(b.x - a.x),
+            _ => 0.0,
+        }
+    }
+
+    /// Index of the soil at x (the first segment's before the course, the last one's after).
+    pub fn soil_index_at(&self, x: f64) -> usize {
+        let i = self
+            .segments
+            .partition_point(|s| s.1 <= x)
+            .min(self.segments.len().saturating_sub(1));
+        self.segments.get(i).map_or(0, |s| s.2)
+    }
+
+    /// Soil by index (clamped; a terrain always has at least one soil).
+    pub fn soil(&self, index: usize) -> &Soil {
+        &self.soils[index.min(self.soils.len() - 1)]
+    }
+
+    /// Soil at x.
+    pub fn soil_at(&self, x: f64) -> &Soil {
+        self.soil(self.soil_index_at(x))
+    }
+
+    /// All soils of the terrain.
+    pub fn soils(&self) -> &[Soil] {
+        &self.soils
+    }
+
+    /// Closest ground point to `centre` among the ground within `reach` of it in x.
+    pub fn closest(&self, centre: Vector2<f64>, reach: f64) -> GroundContact {
+        let lo = self
+            .pts
+            .partition_point(|p| p.x < centre.x - reach)
+            .saturating_sub(1);
+        let hi = (self.pts.partition_point(|p| p.x <= centre.x + reach) + 1).min(self.pts.len());
+        let flat = |x: f64| {
+            let p = Vector2::new(x, self.height(x));
+            GroundContact {
+                point: p,
+                distance_m: centre.y - p.y,
+                normal: Vector2::new(0.0, 1.0),
+            }
+        };
+        let mut best = flat(centre.x);
+        if let Some(window) = self.pts.get(lo..hi) {
+            // Beyond the ends the ground is flat: the vertical drop is a candidate too.
+            best.distance_m = f64::INFINITY;
+            let ends = (self.pts.first().copied(), self.pts.last().copied());
+            if let (Some(first), Some(last)) = ends {
+                if centre.x <= first.x || centre.x >= last.x {
+                    best = flat(centre.x);
+                }
+            }
+            for w in window.windows(2) {
+                let (a, b) = (w[0], w[1]);
+                let ab = b - a;
+                let t = ((centre - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+                let p = a + ab * t;
+                let d = (centre - p).norm();
+                if d < best.distance_m {
+                    let up = Vector2::new(-ab.y, ab.x).normalize();
+                    let normal = if d > 1e-12 { (centre - p) / d } else { up };
+                    // A centre below the ground: keep the signed distance negative.
+                    let below = (centre - p).dot(&up) < 0.0;
+                    best = GroundContact {
+                        point: p,
+                        distance_m: if below { -d } else { d },
+                        normal: if below { up } else { normal },
+                    };
+                }
+            }
+        }
+        if !best.distance_m.is_finite() {
+            best = flat(centre.x);
+        }
+        best
+    }
+}
+
+/// 1-based line of the `n`th occurrence of `key:` in `text`.
+pub fn line_of_nth(text: &str, key: &str, n: usize) -> Option<usize> {
+    let pat = format!("{key}:");
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| l.contains(&pat))
+        .nth(n)
+        .map(|(i, _)| i + 1)
+}
