@@ -145,6 +145,7 @@ pub struct Plant {
     duty: [f64; 3],
     dt: f64,
     time: f64,
+    steps: u64,
     x0: f64,
     out: PlantState,
     acc: Accum,
@@ -186,6 +187,7 @@ impl Plant {
             duty: [0.0; 3],
             dt: setup.dt_s,
             time: 0.0,
+            steps: 0,
             x0: state.q[0],
             out: empty_state(),
             acc: Accum::default(),
@@ -381,7 +383,8 @@ impl Plant {
             .map_err(|e| self.diverged(&e.to_string()))?;
         self.actuator.step(self.dt);
         let obs = self.observe(&contacts);
-        self.time += self.dt;
+        self.steps += 1;
+        self.time = self.steps as f64 * self.dt;
         self.accumulate(&obs);
         self.out = obs;
         self.check_finite()?;
