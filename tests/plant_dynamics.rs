@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! Plant behaviour on flat ground, a 20° slope and a 15 cm bump (thesis 4.5.2), checked
 //! against physical laws and closed forms rather than against the code's own numbers.
 

@@ -31,7 +31,6 @@ fn body_inertias_match_discretised_rods() {
     let mm = g.mass_model(&m).unwrap();
     let [w1, w2, w3] = g.nominal_wheels();
     let (b, a, c) = (g.bogie_pivot_m, g.rocker_pivot_m, g.chassis_cg_m);
-    let mut pts: Vec<(f64, [f64; 2])> = Vec::new();
     let rod = |pts: &mut Vec<(f64, [f64; 2])>, p: [f64; 2], q: [f64; 2]| {
         let n = 2000;
         let len = ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt();
