@@ -19,7 +19,9 @@ fn plant(terrain: &str, start: Start, dt: f64) -> Plant {
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("plant_10s");
-    g.sample_size(10).measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_millis(500));
+    g.sample_size(10)
+        .measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_millis(500));
     for (terrain, start) in [("flat", Start::Rest), ("bump:0.15", Start::Moving)] {
         for dt in [0.001, 0.005] {
             let base = plant(terrain, start, dt);
@@ -31,7 +33,9 @@ fn bench(c: &mut Criterion) {
             });
         }
     }
-    g.bench_function("plant_new_static_equilibrium", |b| b.iter(|| plant("flat", Start::Rest, 0.005)));
+    g.bench_function("plant_new_static_equilibrium", |b| {
+        b.iter(|| plant("flat", Start::Rest, 0.005))
+    });
     g.finish();
 }
 

@@ -291,3 +291,57 @@ fn wheel_reshapes_at_the_configured_rate_during_a_run() {
     let dy = p.state().pivot_b_m[1] - y0;
     assert!((dy - 0.02).abs() < 0.005, "pivot rose {dy}");
 }
+
+#[test]
+fn a_climb_beyond_reach_is_stuck_and_flat_ground_is_not() {
+    let r = run(&mut plant("slope:30", 50.0, Start::Rest, 0.005), 20.0, None).unwrap();
+    assert!(r.metrics.stuck, "{:?}", r.metrics);
+    assert!(r.metrics.mean_slip.iter().all(|s| *s > 0.5));
+    let r = run(&mut plant("flat", 50.0, Start::Rest, 0.005), 5.0, None).unwrap();
+    assert!(!r.metrics.stuck);
+}
+
+#[test]
+fn a_run_that_tips_over_stops_with_an_error_not_nan() {
+    let err = run(&mut plant("slope:40", 50.0, Start::Rest, 0.005), 20.0, None).unwrap_err();
+    let msg = err.to_string();
+    assert!(msg.contains("tipped over") && msg.contains("t = "), "{msg}");
+}
+
+/// Newton's second law for the whole rover, independent of the Lagrangian formulation: the
+/// change of the centre-of-mass momentum equals the impulse of the wheel forces and gravity.
+#[test]
+fn centre_of_mass_momentum_follows_the_wheel_force_impulse() {
+    let dt = 0.001;
+    for (terrain, start) in [("flat", Start::Rest), ("bump:0.15", Start::Moving)] {
+        let mut p = plant(terrain, 50.0, start, dt);
+        let mass = p.mass_model().total_kg;
+        let r = run(&mut p, 5.0, Some(dt)).unwrap();
+        let tr = &r.trace;
+        let vel = |k: usize, c: usize| (tr[k + 1].cg_m[c] - tr[k - 1].cg_m[c]) / (2.0 * dt);
+        // Trace entry n (after step n) holds the forces applied during step n.
+        let (a, b) = (100, tr.len() - 2);
+        let mut imp = [0.0; 2];
+        let mut weight_imp = 0.0;
+        for s in &tr[a + 1..=b] {
+            for w in &s.wheels {
+                imp[0] += w.force_world_n[0] * dt;
+                imp[1] += w.force_world_n[1] * dt;
+            }
+            weight_imp += mass * G * dt;
+        }
+        let dpx = mass * (vel(b, 0) - vel(a, 0));
+        let dpy = mass * (vel(b, 1) - vel(a, 1));
+        let scale = imp[0].abs().max(0.05 * weight_imp);
+        assert!(
+            (dpx - imp[0]).abs() < 0.02 * scale,
+            "{terrain}: Δp_x {dpx} vs impulse {}",
+            imp[0]
+        );
+        assert!(
+            (dpy - (imp[1] - weight_imp)).abs() < 0.002 * weight_imp,
+            "{terrain}: Δp_y {dpy} vs impulse {}",
+            imp[1] - weight_imp
+        );
+    }
+}

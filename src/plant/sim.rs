@@ -176,7 +176,7 @@ impl Plant {
             config.motor.clone(),
         );
         let wheel = Wheel::new(setup.radius_m, width_override.unwrap_or(actuator.width_m()))?;
-        let (state, loads, thetas) = static_pose(&dynamics, &mass_model, &terrain, &wheel)?;
+        let (state, loads) = static_pose(&dynamics, &mass_model, &terrain, &wheel)?;
         let mut plant = Plant {
             dynamics,
             mass_model,
@@ -193,7 +193,7 @@ impl Plant {
             acc: Accum::default(),
             static_loads: loads,
         };
-        plant.check_step(&thetas)?;
+        plant.check_step()?;
         let duty = match setup.drive {
             Drive::Duty(d) => [Motor::check_duty(d)?; 3],
             Drive::Speed(v) => plant.duty_for_speed(in_range("speed_mps", v, -2.0, 2.0)?)?,
@@ -210,31 +210,35 @@ impl Plant {
         Ok(plant)
     }
 
-    /// Stability criterion: dt·√(k_z/m_w) ≤ 0.5 for every wheel, with k_z the soil's vertical
-    /// stiffness dW/dz at the static sinkage and m_w = W/g the mass the wheel carries.
-    fn check_step(&self, thetas: &[f64; 3]) -> Result<()> {
+    /// Stability criterion: dt·√(k_z/m_w) ≤ 0.5 for every wheel and every soil of the
+    /// terrain, with k_z the soil's vertical stiffness dW/dz at the static sinkage under the
+    /// wheel's static load W and m_w = W/g the mass it carries (the contact's normal mode is
+    /// integrated explicitly; semi-implicit Euler is stable below 2, the margin covers the
+    /// stiffening with sinkage). Also dt ≤ 0.02 s.
+    fn check_step(&self) -> Result<()> {
         let wheel = self.wheel();
-        let mut limit = f64::INFINITY;
-        for (i, th) in thetas.iter().enumerate() {
-            let soil = self.terrain.soil_at(self.kin().wheel[i].x);
-            let h = 1e-5;
-            let dw = contact::static_load(soil, &wheel, th + h)
-                - contact::static_load(soil, &wheel, th - h);
-            let dz = wheel.radius_m * ((th - h).cos() - (th + h).cos());
-            let k = dw / dz;
-            let m = self.static_loads.wheel_n[i] / self.dynamics.gravity;
-            if k > 0.0 && m > 0.0 {
-                limit = limit.min(0.5 / (k / m).sqrt());
+        let mut limit: f64 = 0.02;
+        for soil in self.terrain.soils() {
+            for load in self.static_loads.wheel_n {
+                let th = contact::static_contact_angle(soil, &wheel, load)?;
+                let h = 1e-5;
+                let dw = contact::static_load(soil, &wheel, th + h)
+                    - contact::static_load(soil, &wheel, th - h);
+                let dz = wheel.radius_m * ((th - h).cos() - (th + h).cos());
+                let (k, m) = (dw / dz, load / self.dynamics.gravity);
+                if k > 0.0 && m > 0.0 {
+                    limit = limit.min(0.5 / (k / m).sqrt());
+                }
             }
         }
-        if self.dt > limit.min(0.02) {
+        if self.dt > limit {
             return Err(Error::InvalidParameter {
                 what: "dt_s".into(),
                 value: self.dt,
                 reason: format!(
-                    "step too large for stability: need dt ≤ {:.4} s (dt·√(k_z/m_wheel) ≤ 0.5 \
-                     with the soil's vertical stiffness at the static sinkage, and at most 0.02 s)",
-                    limit.min(0.02)
+                    "step too large for stability: need dt ≤ {limit:.4} s (dt·√(k_z/m_wheel) \
+                     ≤ 0.5 with each soil's vertical stiffness at the static sinkage, and at \
+                     most 0.02 s)"
                 ),
             });
         }
@@ -398,6 +402,14 @@ impl Plant {
         ))
     }
 
+    fn tipped(&self) -> Error {
+        Error::NoSolution(format!(
+            "run stopped at t = {:.3} s: the rover tipped over (pitch or bogie angle beyond \
+             75°); the terrain is beyond its reach at this duty",
+            self.time
+        ))
+    }
+
     fn check_finite(&self) -> Result<()> {
         let s = &self.state;
         let all = s.q.iter().chain(s.qd.iter()).chain(s.omega.iter());
@@ -405,7 +417,7 @@ impl Plant {
             return Err(self.diverged("non-finite state"));
         }
         if s.q[2].abs() > 1.3 || s.q[3].abs() > 1.3 {
-            return Err(self.diverged("the rover tipped over (pitch or bogie angle beyond 75°)"));
+            return Err(self.tipped());
         }
         if s.qd[0].abs() > 20.0 || s.qd[1].abs() > 20.0 || s.omega.iter().any(|w| w.abs() > 200.0) {
             return Err(self.diverged("speeds beyond 20 m/s or 200 rad/s"));
@@ -472,7 +484,7 @@ impl Plant {
                 a.egp_sum += w.egp_pa;
                 a.egp_n += 1;
             }
-            if a.steps == 1 || w.slip > a.slip_max[i] {
+            if w.in_contact && (a.slip_n[i] == 1 || w.slip > a.slip_max[i]) {
                 a.slip_max[i] = w.slip;
             }
             all_slipping &= w.slip >= 0.9;
@@ -557,14 +569,13 @@ pub fn run(plant: &mut Plant, duration_s: f64, record_every_s: Option<f64>) -> R
 }
 
 /// Static equilibrium pose: wheel centres at the static sinkage of the static loads, linkage
-/// closed by (4.31–4.34), iterated until the loads match the pose. Returns the state, the
-/// loads and the static contact angles.
+/// closed by (4.31–4.34), iterated until the loads match the pose.
 fn static_pose(
     dynamics: &Dynamics,
     mm: &MassModel,
     terrain: &Terrain,
     wheel: &Wheel,
-) -> Result<(DynState, StaticLoads, [f64; 3])> {
+) -> Result<(DynState, StaticLoads)> {
     let links = mm.links_m;
     let g = dynamics.gravity;
     let nominal = mm.wheels_m;
@@ -575,7 +586,6 @@ fn static_pose(
         omega: [0.0; 3],
     };
     let mut loads = None;
-    let mut thetas = [0.0; 3];
     let offs = dynamics.wheel_offsets();
     for _ in 0..4 {
         // Centre heights: ground + radius − static sinkage (vertical on the run-in).
@@ -609,15 +619,15 @@ fn static_pose(
             (m[0], k.cg[0].x),
             g,
         )?;
-        for i in 0..3 {
+        for (i, d) in depth.iter_mut().enumerate() {
             let soil = terrain.soil_at(k.wheel[i].x);
-            thetas[i] = contact::static_contact_angle(soil, wheel, l.wheel_n[i])?;
-            depth[i] = contact::sinkage_from_entry(wheel.radius_m, thetas[i]);
+            let theta = contact::static_contact_angle(soil, wheel, l.wheel_n[i])?;
+            *d = contact::sinkage_from_entry(wheel.radius_m, theta);
         }
         loads = Some(l);
     }
     let loads = loads.ok_or_else(|| Error::NoSolution("static pose".into()))?;
-    Ok((state, loads, thetas))
+    Ok((state, loads))
 }
 
 fn empty_wheel() -> WheelState {

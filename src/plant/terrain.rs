@@ -185,26 +185,16 @@ impl Terrain {
                 SPEC_END_M - SPEC_START_M,
                 0.0,
             ),
-            Shape::Points(_) => append_shape(&mut pts, &shape, 0.0, SPEC_END_M, 0.0),
+            // Absolute vertices, flat before the first and after the last.
+            Shape::Points(list) => pts.extend(list.iter().map(|&(x, y)| Vector2::new(x, y))),
             _ => {
-                append_shape(
-                    &mut pts,
-                    &Shape::Flat,
-                    SPEC_START_M,
-                    RUN_IN_M - SPEC_START_M,
-                    0.0,
-                );
+                let run_in = RUN_IN_M - SPEC_START_M;
+                append_shape(&mut pts, &Shape::Flat, SPEC_START_M, run_in, 0.0);
                 append_shape(&mut pts, &shape, RUN_IN_M, SPEC_END_M - RUN_IN_M, 0.0);
             }
         }
-        if let Shape::Points(list) = &shape {
-            // Absolute points: the ground is flat before the first vertex.
-            pts.clear();
-            pts.push(Vector2::new(SPEC_START_M.min(list[0].0 - 1.0), list[0].1));
-            pts.extend(list.iter().map(|&(x, y)| Vector2::new(x, y)));
-        }
         Ok(Terrain {
-            pts,
+            pts: extend_flat(pts),
             segments: vec![(f64::NEG_INFINITY, f64::INFINITY, 0)],
             soils: vec![soil],
             name: spec.to_string(),
@@ -293,7 +283,7 @@ impl Terrain {
             segments.push((seg.start_m, seg.end_m, idx));
         }
         Ok(Terrain {
-            pts,
+            pts: extend_flat(pts),
             segments,
             soils,
             name: spec.name,
@@ -371,22 +361,15 @@ impl Terrain {
             }
         };
         let mut best = flat(centre.x);
+        best.distance_m = f64::INFINITY;
         if let Some(window) = self.pts.get(lo..hi) {
-            // Beyond the ends the ground is flat: the vertical drop is a candidate too.
-            best.distance_m = f64::INFINITY;
-            let ends = (self.pts.first().copied(), self.pts.last().copied());
-            if let (Some(first), Some(last)) = ends {
-                if centre.x <= first.x || centre.x >= last.x {
-                    best = flat(centre.x);
-                }
-            }
             for w in window.windows(2) {
                 let (a, b) = (w[0], w[1]);
                 let ab = b - a;
                 let t = ((centre - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
                 let p = a + ab * t;
                 let d = (centre - p).norm();
-                if d < best.distance_m {
+                if d < best.distance_m.abs() {
                     let up = Vector2::new(-ab.y, ab.x).normalize();
                     let normal = if d > 1e-12 { (centre - p) / d } else { up };
                     // A centre below the ground: keep the signed distance negative.
@@ -404,6 +387,15 @@ impl Terrain {
         }
         best
     }
+}
+
+/// Continues the ground flat for 1 km beyond both ends.
+fn extend_flat(mut pts: Vec<Vector2<f64>>) -> Vec<Vector2<f64>> {
+    if let (Some(first), Some(last)) = (pts.first().copied(), pts.last().copied()) {
+        pts.insert(0, Vector2::new(first.x - 1000.0, first.y));
+        pts.push(Vector2::new(last.x + 1000.0, last.y));
+    }
+    pts
 }
 
 /// 1-based line of the `n`th occurrence of `key:` in `text`.
