@@ -186,3 +186,43 @@ fn shipped_course_switches_soil_and_profile_by_segment() {
     );
     assert!((t.height(10.0) - top).abs() < 1e-6);
 }
+
+#[test]
+fn width_outside_the_actuator_range_is_rejected() {
+    rejected(&["--width", "0.30"], &["width_m", "0.18", "0.22"]);
+}
+
+#[test]
+fn csv_and_plots_are_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("run.csv");
+    let plots = dir.path().join("plots");
+    let (ok, _, stderr) = simulate(&[
+        "--terrain",
+        "bump:0.15",
+        "--start",
+        "moving",
+        "--duration",
+        "2",
+        "--dt",
+        "0.005",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert!(head.contains(&"wheel3_slip") && head.contains(&"pitch_deg"));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 201, "2 s every 10 ms plus the initial state");
+    assert!(rows
+        .iter()
+        .all(|r| r.split(',').count() == head.len() && !r.contains("NaN")));
+    for f in ["trajectory.svg", "slip.svg", "state.svg"] {
+        let svg = std::fs::read_to_string(plots.join(f)).unwrap();
+        assert!(svg.contains("<svg") && svg.contains("polyline"), "{f}");
+    }
+}

@@ -163,7 +163,16 @@ impl Plant {
         config.validate()?;
         let actuator = Actuator::new(config.actuator.clone(), setup.radius_m)?;
         let width_override = match setup.width_m {
-            Some(w) => Some(in_range("wheel width_m", w, 0.01, 2.0)?),
+            Some(w) => {
+                let c = &config.actuator;
+                let (a, b) = (c.width_for(c.radius_min_m), c.width_for(c.radius_max_m));
+                Some(in_range(
+                    "wheel width_m (actuator range)",
+                    w,
+                    a.min(b),
+                    a.max(b),
+                )?)
+            }
             None => None,
         };
         positive("dt_s", setup.dt_s)?;
