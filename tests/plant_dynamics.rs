@@ -345,3 +345,36 @@ fn centre_of_mass_momentum_follows_the_wheel_force_impulse() {
         );
     }
 }
+
+#[test]
+fn wheels_leave_the_ground_off_a_ledge_and_land_without_sinking_in() {
+    let mut p = plant(
+        "points:0,0;1.4,0;1.41,-0.1;10,-0.1",
+        50.0,
+        Start::Moving,
+        0.001,
+    );
+    let r = run(&mut p, 6.0, Some(0.001)).unwrap();
+    let mut airborne = [false; 3];
+    for s in &r.trace {
+        for (i, w) in s.wheels.iter().enumerate() {
+            if w.normal_force_n == 0.0 {
+                airborne[i] = true;
+                assert_eq!(w.drawbar_pull_n, 0.0);
+                assert_eq!(w.force_world_n, [0.0, 0.0]);
+            }
+            assert!(
+                w.sinkage_m < 0.03,
+                "wheel {i} sank {} at t {}",
+                w.sinkage_m,
+                s.time_s
+            );
+        }
+    }
+    assert!(airborne.iter().any(|a| *a), "no wheel left the ground");
+    let last = r.trace.last().unwrap();
+    for w in &last.wheels {
+        assert!(w.centre_m[0] > 1.6 && (w.centre_m[1] - (-0.1 + 0.15)).abs() < 0.02);
+        assert!(w.normal_force_n > 0.0);
+    }
+}

@@ -338,13 +338,15 @@ impl Dynamics {
         } else {
             (WheelForces::default(), [0.0; 3])
         };
-        let ft = mu * roll.drawbar_pull_n;
         let fn_elastic = (1.0 - mu) * fz_static + mu * roll.vertical_n;
         let c = self.contact.damping_n_s_per_m;
         let fn_total = fn_elastic - c * v_n;
         let clamped = fn_total <= 0.0;
         let fnorm = fn_total.max(0.0);
-        let tq = mu * roll.torque_nm;
+        // A wheel lifting off faster than the soil unloads carries no load and no shear.
+        let shear = if clamped { 0.0 } else { mu };
+        let ft = shear * roll.drawbar_pull_n;
+        let tq = shear * roll.torque_nm;
         let base = [
             roll.drawbar_pull_n,
             roll.vertical_n - fz_static,
@@ -357,8 +359,8 @@ impl Dynamics {
             d_dw[j] = mu * droll_ds[j] * ds_drim * r + base[j] * dmu_du * du_dw;
         }
         if clamped {
-            d_dv[1] = 0.0;
-            d_dw[1] = 0.0;
+            d_dv = [0.0; 3];
+            d_dw = [0.0; 3];
         }
         let f_world = t * ft + n * fnorm;
         let angles = if mu > 0.0 {
