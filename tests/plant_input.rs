@@ -226,3 +226,11 @@ fn csv_and_plots_are_written() {
         assert!(svg.contains("<svg") && svg.contains("polyline"), "{f}");
     }
 }
+
+#[test]
+fn a_start_on_ground_the_linkage_cannot_span_is_rejected() {
+    rejected(
+        &["--terrain", "points:0,0;0.4,0;0.41,0.5;5,0.5"],
+        &["initial pose", "cannot close"],
+    );
+}

@@ -185,7 +185,14 @@ impl Plant {
             config.motor.clone(),
         );
         let wheel = Wheel::new(setup.radius_m, width_override.unwrap_or(actuator.width_m()))?;
-        let (state, loads) = static_pose(&dynamics, &mass_model, &terrain, &wheel)?;
+        let (state, loads) =
+            static_pose(&dynamics, &mass_model, &terrain, &wheel).map_err(|e| {
+                Error::NoSolution(format!(
+                    "initial pose on terrain '{}': the rover cannot stand at its start \
+                     (rear wheel at x = {:.2} m): {e}",
+                    terrain.name, mass_model.wheels_m[0][0]
+                ))
+            })?;
         let mut plant = Plant {
             dynamics,
             mass_model,
