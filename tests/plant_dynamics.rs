@@ -378,3 +378,22 @@ fn wheels_leave_the_ground_off_a_ledge_and_land_without_sinking_in() {
         assert!(w.normal_force_n > 0.0);
     }
 }
+
+#[test]
+fn reverse_duty_drives_backwards_like_forwards() {
+    let fwd = run(&mut plant("flat", 50.0, Start::Rest, 0.005), 5.0, None)
+        .unwrap()
+        .metrics;
+    let rev = run(&mut plant("flat", -50.0, Start::Rest, 0.005), 5.0, None)
+        .unwrap()
+        .metrics;
+    assert!(rev.distance_m < 0.0);
+    // Mirror image up to the linkage's fore–aft asymmetry.
+    assert!(
+        (rev.distance_m + fwd.distance_m).abs() < 0.03 * fwd.distance_m,
+        "{} vs {}",
+        rev.distance_m,
+        fwd.distance_m
+    );
+    assert!(rev.mean_slip.iter().all(|s| s.abs() < 0.05));
+}

@@ -28,10 +28,10 @@ pub struct Args {
     #[arg(long)]
     pub width: Option<f64>,
     /// PWM duty cycle of all motors, percent.
-    #[arg(long, conflicts_with = "speed")]
+    #[arg(long, conflicts_with = "speed", allow_negative_numbers = true)]
     pub pwm: Option<f64>,
-    /// Target speed, m/s (feed-forward duty).
-    #[arg(long)]
+    /// Target speed, m/s (feed-forward duty; negative drives backwards).
+    #[arg(long, allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Initial motion.
     #[arg(long, value_enum, default_value = "rest")]

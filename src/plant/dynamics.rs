@@ -281,7 +281,21 @@ impl Dynamics {
         let v_t = t.dot(&vel);
         let v_n = n.dot(&vel);
         let rim = r * omega;
-        let (slip, ds_drim, ds_dv) = slip_and_partials(rim, v_t);
+        // Driving backwards mirrors the patch: the stress model runs in the travel direction
+        // (slip positive when the rim outruns the ground), tangential force and torque flip.
+        let dir = if rim.abs() >= v_t.abs() {
+            if rim < 0.0 {
+                -1.0
+            } else {
+                1.0
+            }
+        } else if v_t < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        let (slip, ds_drim, ds_dv) = slip_and_partials(dir * rim, dir * v_t);
+        let (ds_drim, ds_dv) = (ds_drim * dir, ds_dv * dir);
         if g.distance_m >= r {
             let mut c = WheelContact::NONE;
             c.slip = slip;
@@ -345,8 +359,8 @@ impl Dynamics {
         let fnorm = fn_total.max(0.0);
         // A wheel lifting off faster than the soil unloads carries no load and no shear.
         let shear = if clamped { 0.0 } else { mu };
-        let ft = shear * roll.drawbar_pull_n;
-        let tq = shear * roll.torque_nm;
+        let ft = dir * shear * roll.drawbar_pull_n;
+        let tq = dir * shear * roll.torque_nm;
         let base = [
             roll.drawbar_pull_n,
             roll.vertical_n - fz_static,
@@ -357,6 +371,10 @@ impl Dynamics {
         for j in 0..3 {
             d_dv[j] = mu * droll_ds[j] * ds_dv + base[j] * dmu_du * du_dv;
             d_dw[j] = mu * droll_ds[j] * ds_drim * r + base[j] * dmu_du * du_dw;
+        }
+        for j in [0, 2] {
+            d_dv[j] *= dir;
+            d_dw[j] *= dir;
         }
         if clamped {
             d_dv = [0.0; 3];
