@@ -103,6 +103,30 @@ struct ContactJac {
     damping: f64,
 }
 
+/// A wheel's cached slip derivative ∂(F_t, F_n, T)/∂s of the rolling model, refreshed when
+/// slip, entry angle or radius moved, or after a few steps. A lagged derivative only changes
+/// the implicit matrix (the step stays first-order consistent), and halves the force
+/// evaluations in steady driving.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SlipJacobian {
+    slip: f64,
+    entry: f64,
+    radius: f64,
+    d: [f64; 3],
+    age: u32,
+    valid: bool,
+}
+
+impl SlipJacobian {
+    fn stale(&self, slip: f64, entry: f64, radius: f64) -> bool {
+        !self.valid
+            || self.age >= 8
+            || (slip - self.slip).abs() > 0.01
+            || (entry - self.entry).abs() > 0.02 * self.entry
+            || (radius - self.radius).abs() > 1e-4
+    }
+}
+
 /// Constant model data.
 #[derive(Debug, Clone)]
 pub struct Dynamics {
@@ -273,6 +297,7 @@ impl Dynamics {
         centre: Vector2<f64>,
         vel: Vector2<f64>,
         omega: f64,
+        cache: &mut SlipJacobian,
     ) -> Result<(WheelContact, ContactJac)> {
         let r = wheel.radius_m;
         let g = terrain.closest(centre, r * 1.05);
@@ -338,17 +363,26 @@ impl Dynamics {
         let (roll, droll_ds) = if mu > 0.0 {
             let a = ContactAngles::from_entry(soil, entry, slip);
             let f0 = contact::rigid_forces(soil, wheel, a, slip);
-            let h = if slip > 0.999 { -1e-4 } else { 1e-4 };
-            let a1 = ContactAngles::from_entry(soil, entry, slip + h);
-            let f1 = contact::rigid_forces(soil, wheel, a1, slip + h);
-            (
-                f0,
-                [
-                    (f1.drawbar_pull_n - f0.drawbar_pull_n) / h,
-                    (f1.vertical_n - f0.vertical_n) / h,
-                    (f1.torque_nm - f0.torque_nm) / h,
-                ],
-            )
+            if cache.stale(slip, entry, wheel.radius_m) {
+                let h = if slip > 0.999 { -1e-4 } else { 1e-4 };
+                let a1 = ContactAngles::from_entry(soil, entry, slip + h);
+                let f1 = contact::rigid_forces(soil, wheel, a1, slip + h);
+                *cache = SlipJacobian {
+                    slip,
+                    entry,
+                    radius: wheel.radius_m,
+                    d: [
+                        (f1.drawbar_pull_n - f0.drawbar_pull_n) / h,
+                        (f1.vertical_n - f0.vertical_n) / h,
+                        (f1.torque_nm - f0.torque_nm) / h,
+                    ],
+                    age: 0,
+                    valid: true,
+                };
+            } else {
+                cache.age += 1;
+            }
+            (f0, cache.d)
         } else {
             (WheelForces::default(), [0.0; 3])
         };
@@ -425,8 +459,16 @@ impl Dynamics {
         let k = self.kinematics(s);
         let mut out = [WheelContact::NONE; 3];
         for (i, o) in out.iter_mut().enumerate() {
+            let mut scratch = SlipJacobian::default();
             *o = self
-                .wheel_contact(terrain, wheel, k.wheel[i], k.wheel_vel[i], s.omega[i])?
+                .wheel_contact(
+                    terrain,
+                    wheel,
+                    k.wheel[i],
+                    k.wheel_vel[i],
+                    s.omega[i],
+                    &mut scratch,
+                )?
                 .0;
         }
         Ok(out)
@@ -438,7 +480,8 @@ impl Dynamics {
     }
 
     /// One linearly implicit step of length `dt` at duties `duty` (percent). Returns the
-    /// contacts evaluated at the start of the step.
+    /// contacts evaluated at the start of the step. `cache` keeps each wheel's slip
+    /// derivative between steps (it only shapes the implicit matrix, not the forces).
     pub fn step(
         &self,
         terrain: &Terrain,
@@ -446,13 +489,20 @@ impl Dynamics {
         duty: [f64; 3],
         s: &mut DynState,
         dt: f64,
+        cache: &mut [SlipJacobian; 3],
     ) -> Result<[WheelContact; 3]> {
         let k = self.kinematics(s);
         let mut contacts = [WheelContact::NONE; 3];
         let mut jacs = [ContactJac::default(); 3];
         for i in 0..3 {
-            let (c, cj) =
-                self.wheel_contact(terrain, wheel, k.wheel[i], k.wheel_vel[i], s.omega[i])?;
+            let (c, cj) = self.wheel_contact(
+                terrain,
+                wheel,
+                k.wheel[i],
+                k.wheel_vel[i],
+                s.omega[i],
+                &mut cache[i],
+            )?;
             contacts[i] = c;
             jacs[i] = cj;
         }

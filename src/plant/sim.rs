@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use super::actuator::{Actuator, ActuatorStatus};
 use super::config::RoverConfig;
-use super::dynamics::{DynState, Dynamics, WheelContact};
+use super::dynamics::{DynState, Dynamics, SlipJacobian, WheelContact};
 use super::geometry::{self, MassModel, StaticLoads};
 use super::terrain::Terrain;
 use crate::error::{in_range, positive, Error, Result};
@@ -150,6 +150,7 @@ pub struct Plant {
     out: PlantState,
     acc: Accum,
     static_loads: StaticLoads,
+    jacobians: [SlipJacobian; 3],
 }
 
 fn v2(p: Vector2<f64>) -> [f64; 2] {
@@ -208,6 +209,7 @@ impl Plant {
             out: empty_state(),
             acc: Accum::default(),
             static_loads: loads,
+            jacobians: [SlipJacobian::default(); 3],
         };
         plant.check_step()?;
         let duty = match setup.drive {
@@ -399,7 +401,14 @@ impl Plant {
         let wheel = self.wheel();
         let contacts = self
             .dynamics
-            .step(&self.terrain, &wheel, self.duty, &mut self.state, self.dt)
+            .step(
+                &self.terrain,
+                &wheel,
+                self.duty,
+                &mut self.state,
+                self.dt,
+                &mut self.jacobians,
+            )
             .map_err(|e| self.diverged(&e.to_string()))?;
         self.actuator.step(self.dt);
         let obs = self.observe(&contacts);
