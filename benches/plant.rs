@@ -1,8 +1,11 @@
 //! Real-time factor of the plant: 10 s simulated on one core, at the 1 ms default step and
 //! at the recommended 5 ms step (both pass the halving check). RTF = 10 s / measured time.
+//! The single force evaluation is the in-run baseline: on a loaded machine report the step
+//! cost as a multiple of it.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::time::Duration;
+use wheel_reconfig::physics::contact::{self, ContactAngles, Wheel};
 use wheel_reconfig::physics::Soil;
 use wheel_reconfig::plant::{run, Drive, Plant, RoverConfig, Setup, Start, Terrain};
 
@@ -33,6 +36,13 @@ fn bench(c: &mut Criterion) {
             });
         }
     }
+    // Baseline in the same run: one rigid-wheel force evaluation (4.12–4.14).
+    let soil = Soil::builtin("dry_sand").expect("soil");
+    let wheel = Wheel::new(0.15, 0.2).expect("wheel");
+    let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
+    g.bench_function("baseline_one_rigid_force_evaluation", |b| {
+        b.iter(|| contact::rigid_forces(&soil, &wheel, std::hint::black_box(angles), 0.05))
+    });
     g.bench_function("plant_new_static_equilibrium", |b| {
         b.iter(|| plant("flat", Start::Rest, 0.005))
     });
