@@ -7,7 +7,9 @@
 //! reactions. Wheel spins ω (world frame, positive rolling forward) are extra DOFs with
 //! I_w ω̇ = τ_motor − T_soil. One step is linearly implicit in the velocities (motor line,
 //! slip and contact damping are stiff against the small wheel inertia) and then updates q
-//! with the new velocities (semi-implicit Euler).
+//! with the new velocities (semi-implicit Euler). Eliminating the pin force (F_x, F_y) from
+//! the thesis's eight equations (4.38–4.43 with the joint conditions 4.50–4.51) gives these
+//! four; the appendix code's sign and inertia slips are not carried over.
 
 use std::ops::AddAssign;
 
@@ -70,7 +72,7 @@ pub struct WheelContact {
     pub force_world_n: [f64; 2],
     /// Local terrain slope at the contact, rad.
     pub ground_slope_rad: f64,
-    /// Soil name at the contact.
+    /// Index of the soil at the contact ([`Terrain::soil`]).
     #[serde(skip)]
     pub soil_index: usize,
 }

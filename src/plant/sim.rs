@@ -76,6 +76,8 @@ pub struct WheelState {
     pub motor: MotorOutput,
     /// Effective ground pressure F_n/(r·b) (appendix), Pa.
     pub egp_pa: f64,
+    /// Index of the soil under the wheel ([`Terrain::soil`]).
+    pub soil_index: usize,
 }
 
 /// Outputs of one step.
@@ -478,6 +480,7 @@ impl Plant {
                 ground_slope_deg: c.ground_slope_rad.to_degrees(),
                 motor,
                 egp_pa: c.local.vertical_n / (wheel.radius_m * wheel.width_m),
+                soil_index: c.soil_index,
             };
         }
         let m = self.dynamics.masses();
@@ -676,6 +679,7 @@ fn empty_wheel() -> WheelState {
             power_w: 0.0,
         },
         egp_pa: 0.0,
+        soil_index: 0,
     }
 }
 
