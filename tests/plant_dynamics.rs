@@ -397,3 +397,28 @@ fn reverse_duty_drives_backwards_like_forwards() {
     );
     assert!(rev.mean_slip.iter().all(|s| s.abs() < 0.05));
 }
+
+#[test]
+fn shipped_course_is_driven_across_its_soils() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("config/courses/sand_to_loam_hill.yaml");
+    let t = Terrain::from_course_file(&path).unwrap();
+    let setup = Setup {
+        dt_s: 0.005,
+        ..Setup::default()
+    };
+    let mut p = Plant::new(RoverConfig::builtin().unwrap(), t, setup).unwrap();
+    let r = run(&mut p, 30.0, Some(0.1)).unwrap();
+    let mut seen = std::collections::BTreeSet::new();
+    for s in &r.trace {
+        for w in &s.wheels {
+            seen.insert(p.terrain().soil(w.soil_index).name.clone());
+        }
+    }
+    assert_eq!(seen.len(), 3, "{seen:?}");
+    assert!(
+        r.metrics.distance_m > 6.0 && !r.metrics.stuck,
+        "{:?}",
+        r.metrics
+    );
+}
