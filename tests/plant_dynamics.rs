@@ -422,3 +422,16 @@ fn shipped_course_is_driven_across_its_soils() {
         r.metrics
     );
 }
+
+#[test]
+fn started_at_speed_on_flat_ground_slip_stays_near_zero() {
+    // Thesis Fig. 4.19: moving from the start, the slip stays near zero throughout.
+    let r = run(&mut plant("flat", 50.0, Start::Moving, 0.001), 10.0, None).unwrap();
+    for i in 0..3 {
+        assert!(
+            r.metrics.max_slip[i] < 0.02 && r.metrics.mean_slip[i].abs() < 0.02,
+            "{:?}",
+            r.metrics
+        );
+    }
+}
