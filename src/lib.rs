@@ -11,6 +11,7 @@ pub mod bag;
 pub mod error;
 pub mod msgs;
 pub mod physics;
+pub mod plant;
 
 pub use error::{Error, Result};
 pub mod cli;

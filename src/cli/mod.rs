@@ -8,6 +8,7 @@ use std::process::ExitCode;
 pub mod bag;
 pub mod optimize;
 pub mod output;
+pub mod simulate;
 pub mod soils;
 pub mod table;
 pub mod wheel;
@@ -31,6 +32,8 @@ pub enum Command {
     /// Look-up table: score metrics, show the table, look a terrain up.
     #[command(subcommand)]
     Table(table::Command),
+    /// Simulate the rocker-bogie plant on a terrain or course (thesis 4.5).
+    Simulate(Box<simulate::Args>),
     /// Inspect rosbag2 MCAP bags.
     #[command(subcommand)]
     Bag(bag::Command),
@@ -44,6 +47,7 @@ pub fn main() -> ExitCode {
         Command::Wheel(a) => wheel::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Table(c) => table::run(c),
+        Command::Simulate(a) => simulate::run(a),
         Command::Bag(c) => bag::run(c),
     };
     match result {
