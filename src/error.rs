@@ -35,6 +35,9 @@ pub enum Error {
     /// A numerical solve that has no solution for the given inputs.
     #[error("{0}")]
     NoSolution(String),
+    /// The rover tipped over during a run (a physical outcome, not a model failure).
+    #[error("run stopped at t = {time_s:.3} s: the rover tipped over (pitch or bogie angle beyond 75°); the terrain is beyond its reach at this duty")]
+    TippedOver { time_s: f64 },
     /// Work stopped because the caller cancelled it (e.g. a time budget ran out).
     #[error("cancelled: {0}")]
     Cancelled(String),

@@ -2,10 +2,16 @@
 
 use serde::Serialize;
 
-/// Prints `value` as one pretty JSON object on stdout.
+/// Prints `value` as one pretty JSON object on stdout. A closed pipe (`| head`) is not an
+/// error.
 pub fn print_json<T: Serialize>(value: &T) -> anyhow::Result<()> {
-    println!("{}", serde_json::to_string_pretty(value)?);
-    Ok(())
+    use std::io::Write;
+    let text = serde_json::to_string_pretty(value)?;
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{text}").and_then(|_| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(()),
+    }
 }
 
 /// Prints rows as an aligned text table with a header.

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use super::output::{print_json, print_table};
 use crate::table::{
-    build, metrics_csv, run_count, score, winner, CandidateSimulator, Grid, Query,
+    build, metrics_csv, run_count, score, winner, CandidateSimulator, Grid, PlantSimulator, Query,
     SteadyStateSimulator, Table, Weights,
 };
 
@@ -26,6 +26,8 @@ pub enum Command {
 /// Which model simulates the candidates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Model {
+    /// The full rocker-bogie plant (thesis 4.4–4.5) with the shipped rover configuration.
+    Plant,
     /// Quasi-static single-wheel model (fast; equal load sharing, steady slip).
     Steady,
 }
@@ -42,7 +44,7 @@ pub struct BuildArgs {
     #[arg(long)]
     pub jobs: Option<usize>,
     /// Model that simulates the candidates.
-    #[arg(long, value_enum, default_value_t = Model::Steady)]
+    #[arg(long, value_enum, default_value_t = Model::Plant)]
     pub model: Model,
     /// Print a JSON summary instead of text.
     #[arg(long)]
@@ -104,19 +106,20 @@ pub fn simulator_by_name(name: &str) -> anyhow::Result<Box<dyn CandidateSimulato
     use clap::ValueEnum;
     let model =
         Model::from_str(name, true).map_err(|_| anyhow::anyhow!("unknown table model '{name}'"))?;
-    Ok(simulator(model))
+    simulator(model)
 }
 
 /// The simulator behind `--model`.
-pub fn simulator(model: Model) -> Box<dyn CandidateSimulator> {
-    match model {
+pub fn simulator(model: Model) -> anyhow::Result<Box<dyn CandidateSimulator>> {
+    Ok(match model {
+        Model::Plant => Box::new(PlantSimulator::builtin()?),
         Model::Steady => Box::new(SteadyStateSimulator::default()),
-    }
+    })
 }
 
 fn run_build(a: &BuildArgs) -> anyhow::Result<()> {
     let grid = Grid::from_file(&a.grid)?;
-    let sim = simulator(a.model);
+    let sim = simulator(a.model)?;
     let jobs = a.jobs.unwrap_or_else(|| {
         std::thread::available_parallelism()
             .map(|n| n.get())

@@ -430,11 +430,7 @@ impl Plant {
     }
 
     fn tipped(&self) -> Error {
-        Error::NoSolution(format!(
-            "run stopped at t = {:.3} s: the rover tipped over (pitch or bogie angle beyond \
-             75°); the terrain is beyond its reach at this duty",
-            self.time
-        ))
+        Error::TippedOver { time_s: self.time }
     }
 
     fn check_finite(&self) -> Result<()> {

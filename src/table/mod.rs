@@ -6,6 +6,7 @@ mod grid;
 mod lookup;
 pub mod metrics_csv;
 mod ondemand;
+mod plant_sim;
 mod score;
 mod steady;
 
@@ -15,6 +16,7 @@ pub use build::{
 pub use grid::{Candidate, CandidateSpec, Grid, RunSpec, TerrainKind};
 pub use lookup::{soil_distance, Cell, Hit, Miss, Query, Table, FORMAT};
 pub use ondemand::{OnDemand, OnDemandKey};
+pub use plant_sim::PlantSimulator;
 pub use score::{score, winner, Goodness, Metrics, Weights};
 pub use steady::{SteadyStateSimulator, WheelPoint};
 
