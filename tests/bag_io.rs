@@ -745,3 +745,46 @@ fn byte_flips_anywhere_are_errors_naming_the_file_or_readable() {
     }
     assert!(ok > 0 && err > 0, "ok {ok} err {err}");
 }
+
+#[test]
+fn third_party_channels_pass_through_unchanged() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("copy.mcap");
+    let mut r = BagReader::open(Path::new(SHARED).join("rosbag2/talker")).unwrap();
+    let mut w = BagWriter::create(&out, WriterOptions::default()).unwrap();
+    let mut ids = std::collections::HashMap::new();
+    for c in r.channels().to_vec() {
+        let id = w
+            .add_topic_raw(
+                &c.topic,
+                &c.ros_type,
+                &c.schema_text,
+                &c.offered_qos_profiles,
+            )
+            .unwrap();
+        ids.insert(c.topic.clone(), id);
+    }
+    let originals: Vec<_> = r.messages().collect::<Result<_, _>>().unwrap();
+    for m in &originals {
+        w.write_raw_published(ids[&*m.topic], m.log_time_ns, m.publish_time_ns, &m.data)
+            .unwrap();
+    }
+    w.finish().unwrap();
+    let py_in = python(&["summary", &format!("{SHARED}/rosbag2/talker/talker.mcap")]);
+    let py_out = python(&["summary", out.to_str().unwrap()]);
+    assert_eq!(py_in["topics"], py_out["topics"]);
+    assert_eq!(py_in["log_times"], py_out["log_times"]);
+    let copied: Vec<_> = BagReader::open(&out)
+        .unwrap()
+        .messages()
+        .collect::<Result<_, _>>()
+        .unwrap();
+    assert_eq!(copied.len(), 20);
+    for (a, b) in originals.iter().zip(&copied) {
+        assert_eq!(
+            (&a.topic, a.log_time_ns, a.publish_time_ns),
+            (&b.topic, b.log_time_ns, b.publish_time_ns)
+        );
+        assert_eq!(a.data, b.data);
+    }
+}

@@ -157,6 +157,17 @@ impl BagWriter {
 
     /// Writes one serialized payload (CDR with encapsulation header) at `log_time_ns`.
     pub fn write_raw(&mut self, topic: TopicId, log_time_ns: u64, data: &[u8]) -> Result<()> {
+        self.write_raw_published(topic, log_time_ns, log_time_ns, data)
+    }
+
+    /// Like [`BagWriter::write_raw`], keeping a recorded publish time (for pass-through).
+    pub fn write_raw_published(
+        &mut self,
+        topic: TopicId,
+        log_time_ns: u64,
+        publish_time_ns: u64,
+        data: &[u8],
+    ) -> Result<()> {
         let Some(t) = self.topics.get_mut(&topic.0) else {
             return Err(bag_error(
                 &self.path,
@@ -169,7 +180,7 @@ impl BagWriter {
             channel_id: topic.0,
             sequence: t.sequence,
             log_time: log_time_ns,
-            publish_time: log_time_ns,
+            publish_time: publish_time_ns,
         };
         self.time_range = Some(match self.time_range {
             None => (log_time_ns, log_time_ns),
