@@ -1,7 +1,7 @@
 # Wheel look-up table made by `wheel-reconfig table build`; do not edit by hand
 # (the fingerprint ties it to the model and rover configuration that made it).
 format: wheel-reconfig-table/1
-fingerprint: ef15f3fc4d6f8ec2b46caeb399f419f9ef38d87e6e580fb6e8253079b367758b
+fingerprint: 5209c0cfa6d9445efd96bffbeb400c6e0da2e014e759e2ad327a09dfa543f590
 model: plant
 made_by: wheel-reconfig 0.1.0 (model version 1)
 grid:
@@ -35,7 +35,7 @@ grid:
     power_floor_w: 0.01
   run:
     duration_s: 10.0
-    dt_s: 0.002
+    dt_s: 0.005
     duty_pct: 50.0
 soils:
 - name: dry_sand
@@ -118,41 +118,41 @@ cells:
   terrain:
     kind: flat
   metrics:
-  - slip: 0.00937018958201818
-    egp_pa: 2483.6583181493993
-    power_w: 5.0442185592613145
+  - slip: 0.009370133756081738
+    egp_pa: 2483.6582849020506
+    power_w: 5.044227469102536
     stuck: false
-  - slip: 0.008969539284116694
-    egp_pa: 2447.2912279872035
-    power_w: 5.139993429858771
+  - slip: 0.008969484849476734
+    egp_pa: 2447.291195045481
+    power_w: 5.140002477086386
     stuck: false
-  - slip: 0.008592448060386018
-    egp_pa: 2416.075778345567
-    power_w: 5.236582435454712
+  - slip: 0.008592394936253448
+    egp_pa: 2416.0757455207145
+    power_w: 5.2365916230255305
     stuck: false
-  - slip: 0.008236186899805356
-    egp_pa: 2389.659474260373
-    power_w: 5.334116995882812
+  - slip: 0.008236135012447854
+    egp_pa: 2389.6594413855405
+    power_w: 5.33412632680327
     stuck: false
-  - slip: 0.007898348440808703
-    egp_pa: 2367.7542619883125
-    power_w: 5.432733685485006
+  - slip: 0.007898297722339423
+    egp_pa: 2367.754228911772
+    power_w: 5.432743162847611
     stuck: false
-  - slip: 0.007576791325817339
-    egp_pa: 2350.128299264339
-    power_w: 5.532575117381824
+  - slip: 0.007576741713195543
+    egp_pa: 2350.1282658467117
+    power_w: 5.5325847443944145
     stuck: false
-  - slip: 0.007269594294183425
-    egp_pa: 2336.599599651023
-    power_w: 5.633790958931563
+  - slip: 0.00726954547988801
+    egp_pa: 2336.599565876292
+    power_w: 5.633800739202689
     stuck: false
-  - slip: 0.006975017824681569
-    egp_pa: 2327.0312141548334
-    power_w: 5.73653908716444
+  - slip: 0.006974969988510891
+    egp_pa: 2327.0311797858226
+    power_w: 5.736549023987932
     stuck: false
-  - slip: 0.006691471634053723
-    egp_pa: 2321.3277056669176
-    power_w: 5.8409869000156
+  - slip: 0.0066914247237484445
+    egp_pa: 2321.3276705782946
+    power_w: 5.84099699712594
     stuck: false
   winner_radius_m: 0.17
 - soil: dry_sand
@@ -160,41 +160,41 @@ cells:
     kind: slope
     slope_deg: 5.0
   metrics:
-  - slip: 0.06532141264703509
-    egp_pa: 2479.5095989555034
-    power_w: 12.967576421951359
+  - slip: 0.06528403136281076
+    egp_pa: 2479.939127229333
+    power_w: 12.966607592343625
     stuck: false
-  - slip: 0.06428665569579424
-    egp_pa: 2443.167321287079
-    power_w: 13.431323074328759
+  - slip: 0.06425720133255204
+    egp_pa: 2443.604204105693
+    power_w: 13.430581692835094
     stuck: false
-  - slip: 0.06328409059940988
-    egp_pa: 2411.9769302947725
-    power_w: 13.895143668539887
+  - slip: 0.06326336089415564
+    egp_pa: 2412.42254891539
+    power_w: 13.895005637197793
     stuck: false
-  - slip: 0.062321349581795395
-    egp_pa: 2385.58514504476
-    power_w: 14.360240332610706
+  - slip: 0.06229521780382896
+    egp_pa: 2386.0416918948135
+    power_w: 14.35964307140944
     stuck: false
-  - slip: 0.061390167500211514
-    egp_pa: 2363.702892071767
-    power_w: 14.825917662737208
+  - slip: 0.06136719448718058
+    egp_pa: 2364.1705506829435
+    power_w: 14.825689054619264
     stuck: false
-  - slip: 0.0604861079601404
-    egp_pa: 2346.0994920199537
-    power_w: 15.292587553285461
+  - slip: 0.06044535237779364
+    egp_pa: 2346.5805232321513
+    power_w: 15.29068087679837
     stuck: false
-  - slip: 0.05960989812445936
-    egp_pa: 2332.5911586832053
-    power_w: 15.760326878845428
+  - slip: 0.059590407242199654
+    egp_pa: 2333.0817929886216
+    power_w: 15.760133735165265
     stuck: false
-  - slip: 0.058761035035618976
-    egp_pa: 2323.040641141208
-    power_w: 16.229310824838286
+  - slip: 0.05873203513918527
+    egp_pa: 2323.545474168562
+    power_w: 16.228344710266917
     stuck: false
-  - slip: 0.057933745196687814
-    egp_pa: 2317.352934607259
-    power_w: 16.699656793067895
+  - slip: 0.0579031145586861
+    egp_pa: 2317.871350723959
+    power_w: 16.698555515427728
     stuck: false
   winner_radius_m: 0.17
 - soil: dry_sand
@@ -202,41 +202,41 @@ cells:
     kind: slope
     slope_deg: 10.0
   metrics:
-  - slip: 0.1303383348751832
-    egp_pa: 2463.4526048993566
-    power_w: 20.633549023895725
+  - slip: 0.130266998115342
+    egp_pa: 2464.2350008037365
+    power_w: 20.631974562375955
     stuck: false
-  - slip: 0.12884823395746547
-    egp_pa: 2427.0335096987073
-    power_w: 21.465064286006864
+  - slip: 0.12878388262402976
+    egp_pa: 2427.8292255809233
+    power_w: 21.463296250918297
     stuck: false
-  - slip: 0.1273913141036134
-    egp_pa: 2395.7685242440975
-    power_w: 22.29580580100171
+  - slip: 0.12731814625941626
+    egp_pa: 2396.585364352575
+    power_w: 22.293496268589944
     stuck: false
-  - slip: 0.12598547815716257
-    egp_pa: 2369.3002339747127
-    power_w: 23.127862177574457
+  - slip: 0.12589969505761175
+    egp_pa: 2370.137082349885
+    power_w: 23.124737497388754
     stuck: false
-  - slip: 0.12461587691579994
-    egp_pa: 2347.338670003829
-    power_w: 23.959870725877636
+  - slip: 0.12455461867869687
+    egp_pa: 2348.189322160299
+    power_w: 23.95828239785924
     stuck: false
-  - slip: 0.12327951135373609
-    egp_pa: 2329.648947719391
-    power_w: 24.791882666288625
+  - slip: 0.12319910378124821
+    egp_pa: 2330.5245310586665
+    power_w: 24.788577495123455
     stuck: false
-  - slip: 0.12200314635922056
-    egp_pa: 2316.043328328471
-    power_w: 25.62578752447856
+  - slip: 0.12196626140334484
+    egp_pa: 2316.931689871199
+    power_w: 25.625599800657863
     stuck: false
-  - slip: 0.12074060724441597
-    egp_pa: 2306.3900123693716
-    power_w: 26.458914873755482
+  - slip: 0.1207056391924946
+    egp_pa: 2307.30243466242
+    power_w: 26.458589847326827
     stuck: false
-  - slip: 0.11953849520196085
-    egp_pa: 2300.5812559732353
-    power_w: 27.295246882028145
+  - slip: 0.11949774788835314
+    egp_pa: 2301.5199806452147
+    power_w: 27.29393370865418
     stuck: false
   winner_radius_m: 0.17
 - soil: dry_sand
@@ -244,963 +244,963 @@ cells:
     kind: slope
     slope_deg: 15.0
   metrics:
-  - slip: 0.20831668106932286
-    egp_pa: 2437.075037670335
-    power_w: 27.938856881104705
-    stuck: false
-  - slip: 0.20668384470142576
-    egp_pa: 2400.408170525755
-    power_w: 29.133068756170967
-    stuck: false
-  - slip: 0.20510627158437722
-    egp_pa: 2368.9024070263445
-    power_w: 30.327152862172113
-    stuck: false
-  - slip: 0.20359632829612553
-    egp_pa: 2342.1959164751524
-    power_w: 31.521333093301866
-    stuck: false
-  - slip: 0.20208572793546334
-    egp_pa: 2320.0089467874386
-    power_w: 32.71327810231479
-    stuck: false
-  - slip: 0.20067965763601214
-    egp_pa: 2302.0747011885715
-    power_w: 33.90708033022237
-    stuck: false
-  - slip: 0.19933815616397213
-    egp_pa: 2288.218550977121
-    power_w: 35.10157935327281
-    stuck: false
-  - slip: 0.19801820633333866
-    egp_pa: 2278.3025384751995
-    power_w: 36.29504974312891
-    stuck: false
-  - slip: 0.1968029429474383
-    egp_pa: 2272.2084456657294
-    power_w: 37.49078129640442
-    stuck: false
-  winner_radius_m: 0.155
-- soil: dry_sand
-  terrain:
-    kind: slope
-    slope_deg: 20.0
-  metrics:
-  - slip: 0.30471283577197883
-    egp_pa: 2402.354991540247
-    power_w: 34.78314456390779
-    stuck: false
-  - slip: 0.30345679951883975
-    egp_pa: 2365.1742949385193
-    power_w: 36.33277052497504
-    stuck: false
-  - slip: 0.30219099315763537
-    egp_pa: 2333.2040411692174
-    power_w: 37.8798827415172
-    stuck: false
-  - slip: 0.3010586250226153
-    egp_pa: 2306.042650363817
-    power_w: 39.42780765695284
-    stuck: false
-  - slip: 0.30004584643310134
-    egp_pa: 2283.384277077254
-    power_w: 40.97715300258058
-    stuck: false
-  - slip: 0.29902013407252787
-    egp_pa: 2265.019464857733
-    power_w: 42.5214415166394
-    stuck: false
-  - slip: 0.29814332554389983
-    egp_pa: 2250.7122650628658
-    power_w: 44.067724553977925
-    stuck: false
-  - slip: 0.29740366889260944
-    egp_pa: 2240.3126030287385
-    power_w: 45.61573294609429
-    stuck: false
-  - slip: 0.2967464206347845
-    egp_pa: 2233.744906918209
-    power_w: 47.161516665367664
-    stuck: false
-  winner_radius_m: 0.13
-- soil: dry_sand
-  terrain:
-    kind: slope
-    slope_deg: 25.0
-  metrics:
-  - slip: 0.4308138729345361
-    egp_pa: 2361.586230149796
-    power_w: 41.083686868290116
-    stuck: false
-  - slip: 0.4305376770503922
-    egp_pa: 2323.531074614342
-    power_w: 42.98130823807132
-    stuck: false
-  - slip: 0.4302293920067246
-    egp_pa: 2290.7545592685724
-    power_w: 44.87554864087155
-    stuck: false
-  - slip: 0.4300198674836084
-    egp_pa: 2262.8405015870917
-    power_w: 46.76913888925904
-    stuck: false
-  - slip: 0.42987430358999834
-    egp_pa: 2239.4914078686415
-    power_w: 48.65723733495633
-    stuck: false
-  - slip: 0.4300400998954226
-    egp_pa: 2220.384478850537
-    power_w: 50.55126877158703
-    stuck: false
-  - slip: 0.43019623013644587
-    egp_pa: 2205.3904926289456
-    power_w: 52.43779755534566
-    stuck: false
-  - slip: 0.4305806585446925
-    egp_pa: 2194.3191072496106
-    power_w: 54.32333158614449
-    stuck: false
-  - slip: 0.4311935759605408
-    egp_pa: 2187.024769429442
-    power_w: 56.21136586422
-    stuck: false
-  winner_radius_m: 0.13
-- soil: dry_sand
-  terrain:
-    kind: slope
-    slope_deg: 30.0
-  metrics:
-  - slip: 0.6364626497737551
-    egp_pa: 2317.1704217051624
-    power_w: 46.82569347710082
-    stuck: true
-  - slip: 0.6404578870344978
-    egp_pa: 2277.819313561571
-    power_w: 49.07834577943391
-    stuck: true
-  - slip: 0.6447614444440797
-    egp_pa: 2243.8439585596916
-    power_w: 51.31771961143545
-    stuck: true
-  - slip: 0.6504502096293975
-    egp_pa: 2214.8367193330505
-    power_w: 53.551887004336685
-    stuck: true
-  - slip: 0.6593540316979566
-    egp_pa: 2190.4573016313952
-    power_w: 55.77965339510687
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2362.6736648935153
-    power_w: 51.19838233414369
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2383.247894150985
-    power_w: 49.16129764123994
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2390.696872675753
-    power_w: 48.65998621826183
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2395.6566638932736
-    power_w: 48.741972430949325
-    stuck: true
-  winner_radius_m: null
-- soil: dry_sand
-  terrain:
-    kind: obstacle
-    height_m: 0.05
-  metrics:
-  - slip: 0.01301162584949378
-    egp_pa: 2486.91831967788
-    power_w: 5.335291201768499
-    stuck: false
-  - slip: 0.012508137855063939
-    egp_pa: 2450.398589064817
-    power_w: 5.438358319737141
-    stuck: false
-  - slip: 0.012028202548049255
-    egp_pa: 2419.046549248387
-    power_w: 5.541715061518358
-    stuck: false
-  - slip: 0.011594428984957154
-    egp_pa: 2392.506472078929
-    power_w: 5.648320642621986
-    stuck: false
-  - slip: 0.011180629857895143
-    egp_pa: 2370.4919698353783
-    power_w: 5.754887640594491
-    stuck: false
-  - slip: 0.010786075458578783
-    egp_pa: 2352.7658434054856
-    power_w: 5.863378921363203
-    stuck: false
-  - slip: 0.010420145343272206
-    egp_pa: 2339.1482672620564
-    power_w: 5.97417492469254
-    stuck: false
-  - slip: 0.010066396242520462
-    egp_pa: 2329.5000678064616
-    power_w: 6.086021653989246
-    stuck: false
-  - slip: 0.009726489174469303
-    egp_pa: 2323.723177228208
-    power_w: 6.19978476758231
-    stuck: false
-  winner_radius_m: 0.17
-- soil: dry_sand
-  terrain:
-    kind: obstacle
-    height_m: 0.1
-  metrics:
-  - slip: 0.0225366970868886
-    egp_pa: 2495.6681845360413
-    power_w: 6.1895044111611295
-    stuck: false
-  - slip: 0.021803111238135265
-    egp_pa: 2458.7283668002106
-    power_w: 6.314504664661999
-    stuck: false
-  - slip: 0.02110982181030596
-    egp_pa: 2426.993581167516
-    power_w: 6.442634355385778
-    stuck: false
-  - slip: 0.02045623012760213
-    egp_pa: 2400.112912111297
-    power_w: 6.571919683373437
-    stuck: false
-  - slip: 0.01985826451611396
-    egp_pa: 2377.7935262023343
-    power_w: 6.7023362045112105
-    stuck: false
-  - slip: 0.019301259871081767
-    egp_pa: 2359.790586207342
-    power_w: 6.836853598980559
-    stuck: false
-  - slip: 0.018787465927796756
-    egp_pa: 2345.926710626093
-    power_w: 6.973825195259559
-    stuck: false
-  - slip: 0.018291019772304743
-    egp_pa: 2336.052400155341
-    power_w: 7.114009819301051
-    stuck: false
-  - slip: 0.017848387377443372
-    egp_pa: 2330.077343618747
-    power_w: 7.25802132580453
-    stuck: false
-  winner_radius_m: 0.17
-- soil: dry_sand
-  terrain:
-    kind: obstacle
-    height_m: 0.15
-  metrics:
-  - slip: 0.03803899889907401
-    egp_pa: 2508.6457386822444
-    power_w: 7.614639878319133
-    stuck: false
-  - slip: 0.036892757086748995
-    egp_pa: 2471.053017413605
-    power_w: 7.773468527114309
-    stuck: false
-  - slip: 0.03592803703867472
-    egp_pa: 2438.752744458768
-    power_w: 7.9412409701669775
-    stuck: false
-  - slip: 0.0349697597729979
-    egp_pa: 2411.3427110160387
-    power_w: 8.110970990909047
-    stuck: false
-  - slip: 0.03410503066322591
-    egp_pa: 2388.5643461611135
-    power_w: 8.279752887797699
-    stuck: false
-  - slip: 0.03331151436959609
-    egp_pa: 2370.1426020751023
-    power_w: 8.4584354844222
-    stuck: false
-  - slip: 0.03256332653584209
-    egp_pa: 2355.9086048814374
-    power_w: 8.639557457043434
-    stuck: false
-  - slip: 0.031941635309039436
-    egp_pa: 2345.7235527610355
-    power_w: 8.823657249279808
-    stuck: false
-  - slip: 0.03127185999822387
-    egp_pa: 2339.4307684020027
-    power_w: 9.012274366153434
-    stuck: false
-  winner_radius_m: 0.17
-- soil: dry_sand
-  terrain:
-    kind: obstacle
-    height_m: 0.2
-  metrics:
-  - slip: 0.060522011442892966
-    egp_pa: 2524.8295868670284
-    power_w: 9.65221130197596
-    stuck: false
-  - slip: 0.05883049137928872
-    egp_pa: 2486.4107306423957
-    power_w: 9.858979442243093
-    stuck: false
-  - slip: 0.05728063091270761
-    egp_pa: 2453.357474897652
-    power_w: 10.07251623437313
-    stuck: false
-  - slip: 0.056012292881690816
-    egp_pa: 2425.3268752728654
-    power_w: 10.295968798050481
-    stuck: false
-  - slip: 0.05478188946486026
-    egp_pa: 2401.9606679847707
-    power_w: 10.526474008998573
-    stuck: false
-  - slip: 0.05366845536492918
-    egp_pa: 2383.0346076044493
-    power_w: 10.759011415600607
-    stuck: false
-  - slip: 0.05260734645448406
-    egp_pa: 2368.3198316641838
-    power_w: 10.991787596880794
-    stuck: false
-  - slip: 0.051708837036338016
-    egp_pa: 2357.7033536116282
-    power_w: 11.24021450884912
-    stuck: false
-  - slip: 0.05088142189906395
-    egp_pa: 2351.07164434407
-    power_w: 11.490621582947615
-    stuck: false
-  winner_radius_m: 0.17
-- soil: sandy_loam
-  terrain:
-    kind: flat
-  metrics:
-  - slip: 0.021872393540885614
-    egp_pa: 2483.6583459466774
-    power_w: 1.4613186565216363
-    stuck: false
-  - slip: 0.021055348864343792
-    egp_pa: 2447.2912554197715
-    power_w: 1.4907840474599852
-    stuck: false
-  - slip: 0.02029916306423252
-    egp_pa: 2416.0758055540064
-    power_w: 1.5206264705993922
-    stuck: false
-  - slip: 0.01959734794881832
-    egp_pa: 2389.6595013710294
-    power_w: 1.5508979116205333
-    stuck: false
-  - slip: 0.018944291726282116
-    egp_pa: 2367.7542891147154
-    power_w: 1.581652001586952
-    stuck: false
-  - slip: 0.018335114143362575
-    egp_pa: 2350.128326567887
-    power_w: 1.6129444987154744
-    stuck: false
-  - slip: 0.01776555015172156
-    egp_pa: 2336.599627207936
-    power_w: 1.6448337954647658
-    stuck: false
-  - slip: 0.01723185327469969
-    egp_pa: 2327.0312420363152
-    power_w: 1.6773814620022502
-    stuck: false
-  - slip: 0.016730717079433747
-    egp_pa: 2321.3277339516476
-    power_w: 1.7106528376522252
-    stuck: false
-  winner_radius_m: 0.17
-- soil: sandy_loam
-  terrain:
-    kind: slope
-    slope_deg: 5.0
-  metrics:
-  - slip: 0.16569272798092882
-    egp_pa: 2479.521486758346
-    power_w: 9.062098832753865
-    stuck: false
-  - slip: 0.1633955961447053
-    egp_pa: 2443.1703906291923
-    power_w: 9.455093065748775
-    stuck: false
-  - slip: 0.16113582877819155
-    egp_pa: 2411.971735900606
-    power_w: 9.848304900755313
-    stuck: false
-  - slip: 0.15892312896199778
-    egp_pa: 2385.57201470992
-    power_w: 10.242407850908503
-    stuck: false
-  - slip: 0.15670591895713895
-    egp_pa: 2363.684638696527
-    power_w: 10.635048164399715
-    stuck: false
-  - slip: 0.15450913948572864
-    egp_pa: 2346.077042629807
-    power_w: 11.027707194910674
-    stuck: false
-  - slip: 0.15237201302119752
-    egp_pa: 2332.563230839089
-    power_w: 11.421695593481022
-    stuck: false
-  - slip: 0.15024882327513045
-    egp_pa: 2323.009334049821
-    power_w: 11.815726810929679
-    stuck: false
-  - slip: 0.14814638953750953
-    egp_pa: 2317.3181565433447
-    power_w: 12.20929448953079
-    stuck: false
-  winner_radius_m: 0.17
-- soil: sandy_loam
-  terrain:
-    kind: slope
-    slope_deg: 10.0
-  metrics:
-  - slip: 0.3252953974693689
-    egp_pa: 2464.3408658152584
-    power_w: 16.18986557857694
-    stuck: false
-  - slip: 0.32227099363243084
-    egp_pa: 2427.817851227271
-    power_w: 16.95323107344795
-    stuck: false
-  - slip: 0.31918510059301375
-    egp_pa: 2396.456724582639
-    power_w: 17.715862600224586
-    stuck: false
-  - slip: 0.3159998784353355
-    egp_pa: 2369.907044249143
-    power_w: 18.47679472715706
-    stuck: false
-  - slip: 0.31276775153813957
-    egp_pa: 2347.872977156573
-    power_w: 19.2376466854438
-    stuck: false
-  - slip: 0.30949009167573666
-    egp_pa: 2330.1178314006233
-    power_w: 19.996906828048928
-    stuck: false
-  - slip: 0.3062079431607864
-    egp_pa: 2316.4550631718153
-    power_w: 20.75704176409391
-    stuck: false
-  - slip: 0.30291676943871476
-    egp_pa: 2306.744496494388
-    power_w: 21.516906988780754
-    stuck: false
-  - slip: 0.29957010580697463
-    egp_pa: 2300.8934334305527
-    power_w: 22.274832860744986
-    stuck: false
-  winner_radius_m: 0.17
-- soil: sandy_loam
-  terrain:
-    kind: slope
-    slope_deg: 15.0
-  metrics:
-  - slip: 0.5012403032247593
-    egp_pa: 2441.7185939911296
-    power_w: 22.598117800695874
-    stuck: false
-  - slip: 0.49889896303244846
-    egp_pa: 2404.5922468798976
-    power_w: 23.73733928520717
-    stuck: false
-  - slip: 0.49626329951505466
-    egp_pa: 2372.6800960142837
-    power_w: 24.87650256287146
-    stuck: false
-  - slip: 0.4933998420946444
-    egp_pa: 2345.608775210141
-    power_w: 26.015938050541344
-    stuck: false
-  - slip: 0.4901044931412318
-    egp_pa: 2323.104043488017
-    power_w: 27.148521471565097
-    stuck: false
-  - slip: 0.4866434076196428
-    egp_pa: 2304.895464495711
-    power_w: 28.279588275412635
-    stuck: false
-  - slip: 0.48307695169857556
-    egp_pa: 2290.784771073515
-    power_w: 29.410637632322526
-    stuck: false
-  - slip: 0.47932243192064933
-    egp_pa: 2280.640720114338
-    power_w: 30.539971100072925
-    stuck: false
-  - slip: 0.47537868689472923
-    egp_pa: 2274.359384140436
-    power_w: 31.66421185650642
-    stuck: false
-  winner_radius_m: 0.13
-- soil: sandy_loam
-  terrain:
-    kind: slope
-    slope_deg: 20.0
-  metrics:
-  - slip: 0.6594022620439804
-    egp_pa: 2435.70327411638
-    power_w: 27.361409513962535
-    stuck: true
-  - slip: 0.6697531751697771
-    egp_pa: 2393.0533165292354
-    power_w: 29.042952327270427
-    stuck: true
-  - slip: 0.6792694535679725
-    egp_pa: 2354.5874814254885
-    power_w: 30.739756458366138
-    stuck: true
-  - slip: 0.6889681570997034
-    egp_pa: 2318.199354617542
-    power_w: 32.47018822342331
-    stuck: true
-  - slip: 0.6924611152057722
-    egp_pa: 2293.195427669464
-    power_w: 34.106501302040975
-    stuck: true
-  - slip: 0.6903571717972113
-    egp_pa: 2274.002167223325
-    power_w: 35.61919065974998
-    stuck: true
-  - slip: 0.6877243040554424
-    egp_pa: 2258.9764876680547
-    power_w: 37.12676683632015
-    stuck: true
-  - slip: 0.6844910024999219
-    egp_pa: 2247.9742618630107
-    power_w: 38.625818569229324
-    stuck: true
-  - slip: 0.6810561619827243
-    egp_pa: 2240.8317647083754
-    power_w: 40.125882622961875
-    stuck: true
-  winner_radius_m: null
-- soil: sandy_loam
-  terrain:
-    kind: slope
-    slope_deg: 25.0
-  metrics:
-  - slip: 0.6542848911347905
-    egp_pa: 2511.344236964601
-    power_w: 28.256575168036598
-    stuck: true
-  - slip: 0.6628722975676199
-    egp_pa: 2477.031124393641
-    power_w: 29.950280766055904
-    stuck: true
-  - slip: 0.6638473125626326
-    egp_pa: 2472.096035694935
-    power_w: 31.549561338426862
-    stuck: true
-  - slip: 0.6787305209368264
-    egp_pa: 2432.9382047593595
-    power_w: 33.46830294361963
-    stuck: true
-  - slip: 0.6896236393060091
-    egp_pa: 2399.650041982597
-    power_w: 35.31408056095775
-    stuck: true
-  - slip: 0.7018620610794799
-    egp_pa: 2359.6376357710483
-    power_w: 37.19051572521953
-    stuck: true
-  - slip: 0.7048607583896932
-    egp_pa: 2364.9612392061013
-    power_w: 38.90300039323691
-    stuck: true
-  - slip: 0.693802742717967
-    egp_pa: 2422.5941707201314
-    power_w: 40.308825619849465
-    stuck: true
-  - slip: 0.7154466517399746
-    egp_pa: 2363.2231339380714
-    power_w: 42.537024852067574
-    stuck: true
-  winner_radius_m: null
-- soil: sandy_loam
-  terrain:
-    kind: slope
-    slope_deg: 30.0
-  metrics:
-  - slip: 1.0
-    egp_pa: 2614.0872958405494
-    power_w: 24.856579951704425
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2574.91667909999
-    power_w: 25.74441950740845
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2540.998626283077
-    power_w: 26.617519950386683
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2513.058095984319
-    power_w: 27.50798877579861
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2489.212982991113
-    power_w: 28.4336434186818
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2471.1339290117767
-    power_w: 29.299178974474803
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2457.7393536132595
-    power_w: 30.160366941617244
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2446.8002498221076
-    power_w: 31.10806152971256
-    stuck: true
-  - slip: 1.0
-    egp_pa: 2440.8232240011866
-    power_w: 31.98063321241453
-    stuck: true
-  winner_radius_m: null
-- soil: sandy_loam
-  terrain:
-    kind: obstacle
-    height_m: 0.05
-  metrics:
-  - slip: 0.028661271356296095
-    egp_pa: 2486.4094468781923
-    power_w: 1.7525829416053131
-    stuck: false
-  - slip: 0.02758020177677922
-    egp_pa: 2449.9127266805053
-    power_w: 1.7856895321637147
-    stuck: false
-  - slip: 0.026598612017193938
-    egp_pa: 2418.583067962475
-    power_w: 1.8199087782402863
-    stuck: false
-  - slip: 0.025687359744283034
-    egp_pa: 2392.0637073677576
-    power_w: 1.8553359070927005
-    stuck: false
-  - slip: 0.024864276782334428
-    egp_pa: 2370.065564941831
-    power_w: 1.8924095260867646
-    stuck: false
-  - slip: 0.024085277408955014
-    egp_pa: 2352.3582642163956
-    power_w: 1.9281646119791063
-    stuck: false
-  - slip: 0.02338548237899935
-    egp_pa: 2338.755723260504
-    power_w: 1.967870263135103
-    stuck: false
-  - slip: 0.022718454836553086
-    egp_pa: 2329.1195872232006
-    power_w: 2.007811719823077
-    stuck: false
-  - slip: 0.022098059841745316
-    egp_pa: 2323.359469874524
-    power_w: 2.0468917813423273
-    stuck: false
-  winner_radius_m: 0.17
-- soil: sandy_loam
-  terrain:
-    kind: obstacle
-    height_m: 0.1
-  metrics:
-  - slip: 0.04886720694449939
-    egp_pa: 2494.2685546355106
-    power_w: 2.6794703770051664
-    stuck: false
-  - slip: 0.047047576536764245
-    egp_pa: 2457.4066235362548
-    power_w: 2.7262564599963333
-    stuck: false
-  - slip: 0.045340066637472955
-    egp_pa: 2425.74902848183
-    power_w: 2.7713297187902004
-    stuck: false
-  - slip: 0.043792172679081844
-    egp_pa: 2398.9374000204725
-    power_w: 2.819499313660846
-    stuck: false
-  - slip: 0.0423198602261528
-    egp_pa: 2376.672993228959
-    power_w: 2.868229062893529
-    stuck: false
-  - slip: 0.04105102022751572
-    egp_pa: 2358.7325482296633
-    power_w: 2.922411189211285
-    stuck: false
-  - slip: 0.039855398930020956
-    egp_pa: 2344.923126620964
-    power_w: 2.9751529130758425
-    stuck: false
-  - slip: 0.03876261506022589
-    egp_pa: 2335.1031445916706
-    power_w: 3.0328537962315556
-    stuck: false
-  - slip: 0.037841936818173966
-    egp_pa: 2329.18960965882
-    power_w: 3.0930719588928897
-    stuck: false
-  winner_radius_m: 0.17
-- soil: sandy_loam
-  terrain:
-    kind: obstacle
-    height_m: 0.15
-  metrics:
-  - slip: 0.08583886315445634
-    egp_pa: 2507.0010838685666
-    power_w: 4.380447336895715
-    stuck: false
-  - slip: 0.08221722886777245
-    egp_pa: 2469.5205534918364
-    power_w: 4.427928241766669
-    stuck: false
-  - slip: 0.07909137054212627
-    egp_pa: 2437.341282027242
-    power_w: 4.489331118283074
-    stuck: false
-  - slip: 0.07630042440503079
-    egp_pa: 2410.064693704728
-    power_w: 4.555343097459817
-    stuck: false
-  - slip: 0.07367873025475062
-    egp_pa: 2387.3880789029604
-    power_w: 4.61942475449238
-    stuck: false
-  - slip: 0.07124493346954769
-    egp_pa: 2369.0643799153845
-    power_w: 4.691670193308791
-    stuck: false
-  - slip: 0.06927637580973461
-    egp_pa: 2354.9650907433897
-    power_w: 4.772369246667593
-    stuck: false
-  - slip: 0.06736050282732882
-    egp_pa: 2344.8716778278026
-    power_w: 4.85094467470526
-    stuck: false
-  - slip: 0.06560497398608195
-    egp_pa: 2338.7293061271685
-    power_w: 4.931178592498744
-    stuck: false
-  winner_radius_m: 0.17
-- soil: sandy_loam
-  terrain:
-    kind: obstacle
-    height_m: 0.2
-  metrics:
-  - slip: 0.148884454798176
-    egp_pa: 2542.6877761968826
-    power_w: 7.111627397576747
-    stuck: false
-  - slip: 0.14223451736639758
-    egp_pa: 2505.156668358761
-    power_w: 7.16166169082472
-    stuck: false
-  - slip: 0.13620833939372537
-    egp_pa: 2475.0662219727596
-    power_w: 7.2274083722878855
-    stuck: false
-  - slip: 0.13076907440017538
-    egp_pa: 2448.5899036745873
-    power_w: 7.29110564086894
-    stuck: false
-  - slip: 0.12612510700866755
-    egp_pa: 2426.6937519244234
-    power_w: 7.370495839742499
-    stuck: false
-  - slip: 0.12197731753320262
-    egp_pa: 2408.523535784568
-    power_w: 7.471436462513654
-    stuck: false
-  - slip: 0.1180988206481282
-    egp_pa: 2395.6160475961497
-    power_w: 7.556361116498978
-    stuck: false
-  - slip: 0.11461109654116518
-    egp_pa: 2385.6342488160203
-    power_w: 7.661446600979714
-    stuck: false
-  - slip: 0.1113577600328891
-    egp_pa: 2381.0714371610165
-    power_w: 7.756138343656934
-    stuck: false
-  winner_radius_m: 0.17
-- soil: clayey_soil
-  terrain:
-    kind: flat
-  metrics:
-  - slip: 0.008348167827745672
-    egp_pa: 2483.6583451048737
-    power_w: 0.7724757942920684
-    stuck: false
-  - slip: 0.008050178466368069
-    egp_pa: 2447.2912547127025
-    power_w: 0.787916541768887
-    stuck: false
-  - slip: 0.0077756500170751445
-    egp_pa: 2416.0758049721026
-    power_w: 0.8035887567199301
-    stuck: false
-  - slip: 0.007522119382247453
-    egp_pa: 2389.659500906203
-    power_w: 0.819520316362197
-    stuck: false
-  - slip: 0.007287462095700261
-    egp_pa: 2367.7542887602203
-    power_w: 0.8357399130794928
-    stuck: false
-  - slip: 0.007069836975767876
-    egp_pa: 2350.128326261511
-    power_w: 0.8522773108058137
-    stuck: false
-  - slip: 0.006867641047432815
-    egp_pa: 2336.599626993224
-    power_w: 0.869163595895202
-    stuck: false
-  - slip: 0.006679473603074179
-    egp_pa: 2327.0312419115776
-    power_w: 0.8864314551506951
-    stuck: false
-  - slip: 0.00650410552376357
-    egp_pa: 2321.3277339212277
-    power_w: 0.9041154737796535
-    stuck: false
-  winner_radius_m: 0.17
-- soil: clayey_soil
-  terrain:
-    kind: slope
-    slope_deg: 5.0
-  metrics:
-  - slip: 0.11914376355031144
-    egp_pa: 2479.4970718314185
-    power_w: 8.42646520232324
-    stuck: false
-  - slip: 0.11789657066789662
-    egp_pa: 2443.152481056907
-    power_w: 8.806234902646313
-    stuck: false
-  - slip: 0.11664248117592517
-    egp_pa: 2411.960928917284
-    power_w: 9.184500483015684
-    stuck: false
-  - slip: 0.11540423688048122
-    egp_pa: 2385.568671170209
-    power_w: 9.562601038881908
-    stuck: false
-  - slip: 0.1141824633018732
-    egp_pa: 2363.687156890431
-    power_w: 9.940683584329497
-    stuck: false
-  - slip: 0.11298873735786343
-    egp_pa: 2346.082594931411
-    power_w: 10.319156680807094
-    stuck: false
-  - slip: 0.11179889575114689
-    egp_pa: 2332.575217848274
-    power_w: 10.696815601971638
-    stuck: false
-  - slip: 0.11064181823457764
-    egp_pa: 2323.0253454972403
-    power_w: 11.07503079545298
-    stuck: false
-  - slip: 0.10951389739645628
-    egp_pa: 2317.3370284252314
-    power_w: 11.453538668552747
-    stuck: false
-  winner_radius_m: 0.17
-- soil: clayey_soil
-  terrain:
-    kind: slope
-    slope_deg: 10.0
-  metrics:
-  - slip: 0.253595706722463
-    egp_pa: 2463.8065148463957
-    power_w: 15.690591008628989
-    stuck: false
-  - slip: 0.25188775037940586
-    egp_pa: 2427.345203119274
-    power_w: 16.434085498919806
-    stuck: false
-  - slip: 0.25010326603637334
-    egp_pa: 2396.047702851819
-    power_w: 17.175958979194107
-    stuck: false
-  - slip: 0.24833589488341787
-    egp_pa: 2369.5461308839917
-    power_w: 17.918253218624727
-    stuck: false
-  - slip: 0.24650157476996268
-    egp_pa: 2347.5607529389868
-    power_w: 18.656897104794076
-    stuck: false
-  - slip: 0.24473867033630378
-    egp_pa: 2329.841865705677
-    power_w: 19.39928844022244
-    stuck: false
-  - slip: 0.24293476586348242
-    egp_pa: 2316.2185725032086
-    power_w: 20.137844388250066
-    stuck: false
-  - slip: 0.24115755725145274
-    egp_pa: 2306.5430747828786
-    power_w: 20.875929563329322
-    stuck: false
-  - slip: 0.23940347178005697
-    egp_pa: 2300.719293921815
-    power_w: 21.614160365594735
+  - slip: 0.20826148460126906
+    egp_pa: 2438.121675729996
+    power_w: 27.93911765941695
+    stuck: false
+  - slip: 0.20658605841542554
+    egp_pa: 2401.488735202182
+    power_w: 29.130405289522674
+    stuck: false
+  - slip: 0.20498283978244822
+    egp_pa: 2370.014278997881
+    power_w: 30.324603291055876
+    stuck: false
+  - slip: 0.20351020814054235
+    egp_pa: 2343.3263732731803
+    power_w: 31.518609006827425
+    stuck: false
+  - slip: 0.20192858643391629
+    egp_pa: 2321.182450635196
+    power_w: 32.70758049546697
+    stuck: false
+  - slip: 0.20062006743537608
+    egp_pa: 2303.248631034879
+    power_w: 33.90712835814551
+    stuck: false
+  - slip: 0.19924017796730323
+    egp_pa: 2289.43461572373
+    power_w: 35.09868185278238
+    stuck: false
+  - slip: 0.19799853758126226
+    egp_pa: 2279.5262996372876
+    power_w: 36.295396371340686
+    stuck: false
+  - slip: 0.19666892965065216
+    egp_pa: 2273.4956845774823
+    power_w: 37.48498046843191
     stuck: false
   winner_radius_m: 0.15000000000000002
+- soil: dry_sand
+  terrain:
+    kind: slope
+    slope_deg: 20.0
+  metrics:
+  - slip: 0.30457901146826644
+    egp_pa: 2403.630962556541
+    power_w: 34.779938145336544
+    stuck: false
+  - slip: 0.3031507398593815
+    egp_pa: 2366.516342004799
+    power_w: 36.32567276265874
+    stuck: false
+  - slip: 0.3020418084765269
+    egp_pa: 2334.5355986177574
+    power_w: 37.877419509451144
+    stuck: false
+  - slip: 0.3009836656488054
+    egp_pa: 2307.380752270231
+    power_w: 39.428575773969065
+    stuck: false
+  - slip: 0.29993021939010384
+    egp_pa: 2284.7686798328887
+    power_w: 40.97401562513996
+    stuck: false
+  - slip: 0.2988632396017765
+    egp_pa: 2266.4396595776952
+    power_w: 42.51836524347766
+    stuck: false
+  - slip: 0.29797993345624985
+    egp_pa: 2252.174982683464
+    power_w: 44.06285181825915
+    stuck: false
+  - slip: 0.2972563639304678
+    egp_pa: 2241.8102581051935
+    power_w: 45.61299706155237
+    stuck: false
+  - slip: 0.29648104311777923
+    egp_pa: 2235.302869266869
+    power_w: 47.153672053735775
+    stuck: false
+  winner_radius_m: 0.13
+- soil: dry_sand
+  terrain:
+    kind: slope
+    slope_deg: 25.0
+  metrics:
+  - slip: 0.43039669073085846
+    egp_pa: 2363.0699254664023
+    power_w: 41.07662336114994
+    stuck: false
+  - slip: 0.43036205585019055
+    egp_pa: 2324.992983246139
+    power_w: 42.97957767234793
+    stuck: false
+  - slip: 0.430093059338496
+    egp_pa: 2292.238012314031
+    power_w: 44.8741661459307
+    stuck: false
+  - slip: 0.4298603574243498
+    egp_pa: 2264.371082319548
+    power_w: 46.76596597746769
+    stuck: false
+  - slip: 0.42975058857073273
+    egp_pa: 2241.0329848160377
+    power_w: 48.65751966737338
+    stuck: false
+  - slip: 0.4296422557879653
+    egp_pa: 2222.0285675116056
+    power_w: 50.53966115592574
+    stuck: false
+  - slip: 0.42981697119848866
+    egp_pa: 2207.073113182714
+    power_w: 52.428465626087224
+    stuck: false
+  - slip: 0.4303801915655521
+    egp_pa: 2195.998791286744
+    power_w: 54.31978800649036
+    stuck: false
+  - slip: 0.430880361388612
+    egp_pa: 2188.769444413366
+    power_w: 56.20204517393288
+    stuck: false
+  winner_radius_m: 0.13
+- soil: dry_sand
+  terrain:
+    kind: slope
+    slope_deg: 30.0
+  metrics:
+  - slip: 0.6361044299728073
+    egp_pa: 2318.737369950592
+    power_w: 46.8230192379544
+    stuck: true
+  - slip: 0.6400963193316588
+    egp_pa: 2279.4260938674133
+    power_w: 49.07269969201531
+    stuck: true
+  - slip: 0.6438839563393285
+    egp_pa: 2245.5637947366404
+    power_w: 51.30477904039249
+    stuck: true
+  - slip: 0.6502745536601767
+    egp_pa: 2216.4624548022302
+    power_w: 53.55430605589588
+    stuck: true
+  - slip: 0.659046315722664
+    egp_pa: 2192.1881103668966
+    power_w: 55.77376548426965
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2359.8420237017413
+    power_w: 51.25857210708859
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2382.1407027375662
+    power_w: 49.19601673361057
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2388.9035451201416
+    power_w: 48.660361457526555
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2392.9131161254227
+    power_w: 48.7775610483258
+    stuck: true
+  winner_radius_m: null
+- soil: dry_sand
+  terrain:
+    kind: obstacle
+    height_m: 0.05
+  metrics:
+  - slip: 0.01304596923831614
+    egp_pa: 2486.8296390912
+    power_w: 5.336580708034292
+    stuck: false
+  - slip: 0.012538201699338149
+    egp_pa: 2450.3066378641065
+    power_w: 5.439383342027552
+    stuck: false
+  - slip: 0.012051102889942945
+    egp_pa: 2418.950408410587
+    power_w: 5.542283167527819
+    stuck: false
+  - slip: 0.011623793379767216
+    egp_pa: 2392.409482388311
+    power_w: 5.6494656632306794
+    stuck: false
+  - slip: 0.011191981029853533
+    egp_pa: 2370.3899478769144
+    power_w: 5.754193238967809
+    stuck: false
+  - slip: 0.010830715098974174
+    egp_pa: 2352.664619077588
+    power_w: 5.865885062056271
+    stuck: false
+  - slip: 0.010453432457445089
+    egp_pa: 2339.0451049566304
+    power_w: 5.974779973607303
+    stuck: false
+  - slip: 0.010097238141824371
+    egp_pa: 2329.392659153785
+    power_w: 6.086040546050896
+    stuck: false
+  - slip: 0.009763460543991409
+    egp_pa: 2323.6141100794257
+    power_w: 6.201337668111568
+    stuck: false
+  winner_radius_m: 0.17
+- soil: dry_sand
+  terrain:
+    kind: obstacle
+    height_m: 0.1
+  metrics:
+  - slip: 0.022589458000924777
+    egp_pa: 2495.321235036034
+    power_w: 6.187610322511466
+    stuck: false
+  - slip: 0.02182176073049895
+    egp_pa: 2458.3638510364194
+    power_w: 6.312157125626021
+    stuck: false
+  - slip: 0.02121970895252362
+    egp_pa: 2426.637478803843
+    power_w: 6.445275160509015
+    stuck: false
+  - slip: 0.020528092273270262
+    egp_pa: 2399.745659180855
+    power_w: 6.568697313239997
+    stuck: false
+  - slip: 0.019937321084816145
+    egp_pa: 2377.4082324273563
+    power_w: 6.7017505877986965
+    stuck: false
+  - slip: 0.01939534733625625
+    egp_pa: 2359.4036160286128
+    power_w: 6.83654776120422
+    stuck: false
+  - slip: 0.01890881173847533
+    egp_pa: 2345.5247245133273
+    power_w: 6.977953901112649
+    stuck: false
+  - slip: 0.018366732639783532
+    egp_pa: 2335.6418962871007
+    power_w: 7.112075089855944
+    stuck: false
+  - slip: 0.017950080497683225
+    egp_pa: 2329.664809462811
+    power_w: 7.257892941112445
+    stuck: false
+  winner_radius_m: 0.17
+- soil: dry_sand
+  terrain:
+    kind: obstacle
+    height_m: 0.15
+  metrics:
+  - slip: 0.03811233975604628
+    egp_pa: 2507.887457740413
+    power_w: 7.613868751630489
+    stuck: false
+  - slip: 0.03702193562245857
+    egp_pa: 2470.2870570254554
+    power_w: 7.77356654336099
+    stuck: false
+  - slip: 0.03605103021114587
+    egp_pa: 2437.993339402962
+    power_w: 7.94391466692974
+    stuck: false
+  - slip: 0.03513705325962052
+    egp_pa: 2410.5567918793017
+    power_w: 8.11051066170829
+    stuck: false
+  - slip: 0.034197970599455625
+    egp_pa: 2387.755435413213
+    power_w: 8.280213250155004
+    stuck: false
+  - slip: 0.03353434413763396
+    egp_pa: 2369.334873657374
+    power_w: 8.464787931458053
+    stuck: false
+  - slip: 0.03272099539677963
+    egp_pa: 2355.0624547285584
+    power_w: 8.639988443775916
+    stuck: false
+  - slip: 0.032115968329963544
+    egp_pa: 2344.8373974623555
+    power_w: 8.82670865454824
+    stuck: false
+  - slip: 0.031412016523741614
+    egp_pa: 2338.5356093316846
+    power_w: 9.011993870436056
+    stuck: false
+  winner_radius_m: 0.17
+- soil: dry_sand
+  terrain:
+    kind: obstacle
+    height_m: 0.2
+  metrics:
+  - slip: 0.060512713724744295
+    egp_pa: 2523.622053881971
+    power_w: 9.64203080210659
+    stuck: false
+  - slip: 0.05911358340365871
+    egp_pa: 2485.2236416993333
+    power_w: 9.869662016859888
+    stuck: false
+  - slip: 0.05771552091781653
+    egp_pa: 2452.1485365778626
+    power_w: 10.081559946040874
+    stuck: false
+  - slip: 0.05602925392596899
+    egp_pa: 2424.0019330063137
+    power_w: 10.292272567000747
+    stuck: false
+  - slip: 0.05500004828343898
+    egp_pa: 2400.6542640529356
+    power_w: 10.522676153323903
+    stuck: false
+  - slip: 0.05394971524253619
+    egp_pa: 2381.725302228194
+    power_w: 10.76482295092292
+    stuck: false
+  - slip: 0.053099968329865695
+    egp_pa: 2367.0674413575266
+    power_w: 11.003870487736323
+    stuck: false
+  - slip: 0.05202036702003183
+    egp_pa: 2356.3359852462154
+    power_w: 11.251263549509256
+    stuck: false
+  - slip: 0.05092626074287162
+    egp_pa: 2349.638729699831
+    power_w: 11.48396116659246
+    stuck: false
+  winner_radius_m: 0.17
+- soil: sandy_loam
+  terrain:
+    kind: flat
+  metrics:
+  - slip: 0.02187238262488411
+    egp_pa: 2483.658348250882
+    power_w: 1.4613204595578166
+    stuck: false
+  - slip: 0.021055338519917085
+    egp_pa: 2447.2912573888693
+    power_w: 1.4907858836982162
+    stuck: false
+  - slip: 0.020299153256396946
+    egp_pa: 2416.075807214043
+    power_w: 1.5206283403739316
+    stuck: false
+  - slip: 0.01959733954578842
+    egp_pa: 2389.6595025480538
+    power_w: 1.5508998152185651
+    stuck: false
+  - slip: 0.01894428378933418
+    egp_pa: 2367.7542900252893
+    power_w: 1.5816539395273101
+    stuck: false
+  - slip: 0.01833510690493161
+    egp_pa: 2350.1283271704488
+    power_w: 1.61294647145622
+    stuck: false
+  - slip: 0.01776554350128784
+    egp_pa: 2336.5996275362963
+    power_w: 1.6448358035490465
+    stuck: false
+  - slip: 0.017231847070895066
+    egp_pa: 2327.031242124374
+    power_w: 1.677383506032194
+    stuck: false
+  - slip: 0.016730711236433594
+    egp_pa: 2321.327733820552
+    power_w: 1.7106549182919597
+    stuck: false
+  winner_radius_m: 0.17
+- soil: sandy_loam
+  terrain:
+    kind: slope
+    slope_deg: 5.0
+  metrics:
+  - slip: 0.16560962528775697
+    egp_pa: 2479.936980543098
+    power_w: 9.060759321014004
+    stuck: false
+  - slip: 0.16333724576941683
+    egp_pa: 2443.595049159704
+    power_w: 9.454874625663056
+    stuck: false
+  - slip: 0.16104599900812655
+    egp_pa: 2412.4076497108226
+    power_w: 9.846589480806307
+    stuck: false
+  - slip: 0.15880315497938027
+    egp_pa: 2386.0202890311907
+    power_w: 10.239501248554593
+    stuck: false
+  - slip: 0.15662216214140778
+    egp_pa: 2364.142386053741
+    power_w: 10.633727442444926
+    stuck: false
+  - slip: 0.15441669842514075
+    egp_pa: 2346.5457989030197
+    power_w: 11.025440560368564
+    stuck: false
+  - slip: 0.1522974561806016
+    egp_pa: 2333.0442669578288
+    power_w: 11.420824969553868
+    stuck: false
+  - slip: 0.15016421648863493
+    egp_pa: 2323.5027397653944
+    power_w: 11.81344348839119
+    stuck: false
+  - slip: 0.14807979993261103
+    egp_pa: 2317.823935436198
+    power_w: 12.207727303655846
+    stuck: false
+  winner_radius_m: 0.17
+- soil: sandy_loam
+  terrain:
+    kind: slope
+    slope_deg: 10.0
+  metrics:
+  - slip: 0.32516410779700095
+    egp_pa: 2465.0750231457423
+    power_w: 16.188913865361176
+    stuck: false
+  - slip: 0.3221280485828761
+    egp_pa: 2428.5698541302677
+    power_w: 16.95136707634321
+    stuck: false
+  - slip: 0.3190203831482203
+    egp_pa: 2397.2285855479427
+    power_w: 17.71308120114879
+    stuck: false
+  - slip: 0.3158793330752919
+    egp_pa: 2370.693701629461
+    power_w: 18.47537851528932
+    stuck: false
+  - slip: 0.31267659332072495
+    egp_pa: 2348.6764656343985
+    power_w: 19.237128400565275
+    stuck: false
+  - slip: 0.30938902983822664
+    egp_pa: 2330.9444454237428
+    power_w: 19.99722916833162
+    stuck: false
+  - slip: 0.3059663505731924
+    egp_pa: 2317.3154695182016
+    power_w: 20.75156791869355
+    stuck: false
+  - slip: 0.3027982902131044
+    egp_pa: 2307.6154756397777
+    power_w: 21.51478402868114
+    stuck: false
+  - slip: 0.29948748493797
+    egp_pa: 2301.785016043282
+    power_w: 22.27369894502539
+    stuck: false
+  winner_radius_m: 0.17
+- soil: sandy_loam
+  terrain:
+    kind: slope
+    slope_deg: 15.0
+  metrics:
+  - slip: 0.5009837228359358
+    egp_pa: 2442.708156220053
+    power_w: 22.595102062636336
+    stuck: false
+  - slip: 0.49876097485914267
+    egp_pa: 2405.5923329395814
+    power_w: 23.73881215070008
+    stuck: false
+  - slip: 0.49614477449225625
+    egp_pa: 2373.7019901236013
+    power_w: 24.877969759228687
+    stuck: false
+  - slip: 0.4930025485242607
+    egp_pa: 2346.6844355545345
+    power_w: 26.009777240131427
+    stuck: false
+  - slip: 0.48986091395339
+    egp_pa: 2324.19159469067
+    power_w: 27.146967293196916
+    stuck: false
+  - slip: 0.4863853439313242
+    egp_pa: 2306.00733992376
+    power_w: 28.275441844362327
+    stuck: false
+  - slip: 0.4828169427352715
+    egp_pa: 2291.9291039149416
+    power_w: 29.40548508955963
+    stuck: false
+  - slip: 0.47891704467436264
+    egp_pa: 2281.828242819655
+    power_w: 30.5315168105949
+    stuck: false
+  - slip: 0.4751307611170779
+    egp_pa: 2275.5606160424195
+    power_w: 31.659916978399032
+    stuck: false
+  winner_radius_m: 0.13
+- soil: sandy_loam
+  terrain:
+    kind: slope
+    slope_deg: 20.0
+  metrics:
+  - slip: 0.6592874312040791
+    egp_pa: 2438.1054622661345
+    power_w: 27.38281533177665
+    stuck: true
+  - slip: 0.6692560491650227
+    egp_pa: 2396.4025121363707
+    power_w: 29.06071004742202
+    stuck: true
+  - slip: 0.6782723239754413
+    egp_pa: 2356.471903562778
+    power_w: 30.73015660293052
+    stuck: true
+  - slip: 0.6887263781966145
+    egp_pa: 2319.5738155166996
+    power_w: 32.471526904196516
+    stuck: true
+  - slip: 0.6922611236476793
+    egp_pa: 2294.482642148435
+    power_w: 34.10604224672816
+    stuck: true
+  - slip: 0.6898704407504593
+    egp_pa: 2275.359928375617
+    power_w: 35.61371482310975
+    stuck: true
+  - slip: 0.6871211093781245
+    egp_pa: 2260.3835941060697
+    power_w: 37.11637827945721
+    stuck: true
+  - slip: 0.6839813872993085
+    egp_pa: 2249.402562903623
+    power_w: 38.61666927437716
+    stuck: true
+  - slip: 0.6803883597606292
+    egp_pa: 2242.315211158492
+    power_w: 40.11176650330738
+    stuck: true
+  winner_radius_m: null
+- soil: sandy_loam
+  terrain:
+    kind: slope
+    slope_deg: 25.0
+  metrics:
+  - slip: 0.65388998651246
+    egp_pa: 2518.731616573375
+    power_w: 28.345757737157943
+    stuck: true
+  - slip: 0.6607612704534424
+    egp_pa: 2489.8734749840114
+    power_w: 30.003441077095363
+    stuck: true
+  - slip: 0.6682494921082558
+    egp_pa: 2472.3321927234447
+    power_w: 31.79843642182849
+    stuck: true
+  - slip: 0.6777276644092215
+    egp_pa: 2444.7291369016584
+    power_w: 33.60123062061332
+    stuck: true
+  - slip: 0.680068553937415
+    egp_pa: 2440.4841663302927
+    power_w: 35.208209416700825
+    stuck: true
+  - slip: 0.6994754972301364
+    egp_pa: 2377.969434391691
+    power_w: 37.28909110841094
+    stuck: true
+  - slip: 0.7057327336652323
+    egp_pa: 2369.247283649383
+    power_w: 39.04600003818905
+    stuck: true
+  - slip: 0.6853701421342233
+    egp_pa: 2455.0490458117342
+    power_w: 40.24390361158731
+    stuck: true
+  - slip: 0.7079295651180146
+    egp_pa: 2403.6738822152497
+    power_w: 42.544193993875936
+    stuck: true
+  winner_radius_m: null
+- soil: sandy_loam
+  terrain:
+    kind: slope
+    slope_deg: 30.0
+  metrics:
+  - slip: 1.0
+    egp_pa: 2618.184563768401
+    power_w: 24.888916259341464
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2576.9884640692026
+    power_w: 25.71878868273219
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2543.3159910632103
+    power_w: 26.594868141046476
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2512.05778338395
+    power_w: 27.548345826505972
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2489.9015425883445
+    power_w: 28.418170965617456
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2472.29101624028
+    power_w: 29.141726010781145
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2461.538108904469
+    power_w: 30.078293825029853
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2447.345108728936
+    power_w: 31.11788338437645
+    stuck: true
+  - slip: 1.0
+    egp_pa: 2441.313437685658
+    power_w: 32.043998230989274
+    stuck: true
+  winner_radius_m: null
+- soil: sandy_loam
+  terrain:
+    kind: obstacle
+    height_m: 0.05
+  metrics:
+  - slip: 0.028692908742404006
+    egp_pa: 2486.3522838177464
+    power_w: 1.7512607268069584
+    stuck: false
+  - slip: 0.027662213785092826
+    egp_pa: 2449.8519134633952
+    power_w: 1.7886264006575665
+    stuck: false
+  - slip: 0.026650478768343377
+    egp_pa: 2418.518217222158
+    power_w: 1.821041878298842
+    stuck: false
+  - slip: 0.025682564714147888
+    egp_pa: 2391.9951192636954
+    power_w: 1.8527780914144487
+    stuck: false
+  - slip: 0.024841294284513395
+    egp_pa: 2369.9941708965216
+    power_w: 1.887666256368643
+    stuck: false
+  - slip: 0.024171920654504086
+    egp_pa: 2352.2832231643733
+    power_w: 1.9318751915306827
+    stuck: false
+  - slip: 0.023390525733740886
+    egp_pa: 2338.6779607488675
+    power_w: 1.9651181739994659
+    stuck: false
+  - slip: 0.022732660100014634
+    egp_pa: 2329.040171973606
+    power_w: 2.006320828050435
+    stuck: false
+  - slip: 0.022097844333693873
+    egp_pa: 2323.273079438839
+    power_w: 2.0452714198912196
+    stuck: false
+  winner_radius_m: 0.17
+- soil: sandy_loam
+  terrain:
+    kind: obstacle
+    height_m: 0.1
+  metrics:
+  - slip: 0.049042881218233504
+    egp_pa: 2494.0547221446673
+    power_w: 2.6845945728674407
+    stuck: false
+  - slip: 0.04713210555328087
+    egp_pa: 2457.1800734574203
+    power_w: 2.725910990232894
+    stuck: false
+  - slip: 0.045580005809510195
+    egp_pa: 2425.517987031769
+    power_w: 2.7758949665092
+    stuck: false
+  - slip: 0.04391049381078008
+    egp_pa: 2398.6734551667864
+    power_w: 2.8220869626604332
+    stuck: false
+  - slip: 0.04258071482994139
+    egp_pa: 2376.4286996440774
+    power_w: 2.872936780898859
+    stuck: false
+  - slip: 0.04128517450359628
+    egp_pa: 2358.4631753953113
+    power_w: 2.9268131127694033
+    stuck: false
+  - slip: 0.039998476384511795
+    egp_pa: 2344.6487112173486
+    power_w: 2.974001697047409
+    stuck: false
+  - slip: 0.038968165641239255
+    egp_pa: 2334.8216925491133
+    power_w: 3.0303499371018594
+    stuck: false
+  - slip: 0.03801733980919661
+    egp_pa: 2328.893379258633
+    power_w: 3.0959906541080833
+    stuck: false
+  winner_radius_m: 0.17
+- soil: sandy_loam
+  terrain:
+    kind: obstacle
+    height_m: 0.15
+  metrics:
+  - slip: 0.08622731290182262
+    egp_pa: 2506.588552072117
+    power_w: 4.3861144026313355
+    stuck: false
+  - slip: 0.08277984947917391
+    egp_pa: 2469.1136242681846
+    power_w: 4.442280359125513
+    stuck: false
+  - slip: 0.07954383212050341
+    egp_pa: 2436.9774842775555
+    power_w: 4.4891946261474684
+    stuck: false
+  - slip: 0.07665756713153637
+    egp_pa: 2409.6711748067623
+    power_w: 4.554548113659834
+    stuck: false
+  - slip: 0.07419971295854821
+    egp_pa: 2387.1016625992097
+    power_w: 4.62236122457738
+    stuck: false
+  - slip: 0.07192183206778444
+    egp_pa: 2368.796396710182
+    power_w: 4.699372045313824
+    stuck: false
+  - slip: 0.06959938196118122
+    egp_pa: 2354.700171128963
+    power_w: 4.7628763829930545
+    stuck: false
+  - slip: 0.06770279648453172
+    egp_pa: 2344.553410700553
+    power_w: 4.851223654128665
+    stuck: false
+  - slip: 0.0657507840663865
+    egp_pa: 2338.402085857426
+    power_w: 4.923388400099983
+    stuck: false
+  winner_radius_m: 0.17
+- soil: sandy_loam
+  terrain:
+    kind: obstacle
+    height_m: 0.2
+  metrics:
+  - slip: 0.14939418869598234
+    egp_pa: 2543.8020122646044
+    power_w: 7.116696878228412
+    stuck: false
+  - slip: 0.1431619164041464
+    egp_pa: 2507.293425850989
+    power_w: 7.180218527448545
+    stuck: false
+  - slip: 0.13711294006610245
+    egp_pa: 2477.7787859740247
+    power_w: 7.219531258449448
+    stuck: false
+  - slip: 0.13099018560309175
+    egp_pa: 2449.220044557715
+    power_w: 7.288643405565688
+    stuck: false
+  - slip: 0.1270907960360161
+    egp_pa: 2428.84008275927
+    power_w: 7.390796778641712
+    stuck: false
+  - slip: 0.12237341839921163
+    egp_pa: 2410.043898216981
+    power_w: 7.462241042160402
+    stuck: false
+  - slip: 0.11848487717705003
+    egp_pa: 2399.9766483381604
+    power_w: 7.533234637733516
+    stuck: false
+  - slip: 0.11539920085673826
+    egp_pa: 2387.8283439836164
+    power_w: 7.665816968363184
+    stuck: false
+  - slip: 0.11249369991792034
+    egp_pa: 2384.008662931552
+    power_w: 7.765764038145463
+    stuck: false
+  winner_radius_m: 0.17
+- soil: clayey_soil
+  terrain:
+    kind: flat
+  metrics:
+  - slip: 0.008348165808014405
+    egp_pa: 2483.658346159481
+    power_w: 0.7724765206112187
+    stuck: false
+  - slip: 0.008050176565041447
+    egp_pa: 2447.2912556595466
+    power_w: 0.7879172817411809
+    stuck: false
+  - slip: 0.007775648235641862
+    egp_pa: 2416.0758058193087
+    power_w: 0.8035895103964595
+    stuck: false
+  - slip: 0.00752211772102486
+    egp_pa: 2389.659501660282
+    power_w: 0.81952108381338
+    stuck: false
+  - slip: 0.007287460553597352
+    egp_pa: 2367.7542894266603
+    power_w: 0.8357406943957695
+    stuck: false
+  - slip: 0.007069835550949314
+    egp_pa: 2350.128326846207
+    power_w: 0.8522781060982835
+    stuck: false
+  - slip: 0.006867639880611839
+    egp_pa: 2336.5996274739523
+    power_w: 0.8691644052796612
+    stuck: false
+  - slip: 0.00667947257316814
+    egp_pa: 2327.0312423145115
+    power_w: 0.8864322787978395
+    stuck: false
+  - slip: 0.006504104592196986
+    egp_pa: 2321.327734256061
+    power_w: 0.9041163118749316
+    stuck: false
+  winner_radius_m: 0.17
+- soil: clayey_soil
+  terrain:
+    kind: slope
+    slope_deg: 5.0
+  metrics:
+  - slip: 0.11909110914726095
+    egp_pa: 2479.9194726544233
+    power_w: 8.425891012932201
+    stuck: false
+  - slip: 0.11780123714140228
+    egp_pa: 2443.587100641645
+    power_w: 8.803095448086662
+    stuck: false
+  - slip: 0.11656604201750942
+    egp_pa: 2412.404186453683
+    power_w: 9.18201656043566
+    stuck: false
+  - slip: 0.11535035572362036
+    egp_pa: 2386.0211394932417
+    power_w: 9.561879493111562
+    stuck: false
+  - slip: 0.11411084508868503
+    egp_pa: 2364.1524162447113
+    power_w: 9.939127520784094
+    stuck: false
+  - slip: 0.11295094195964743
+    egp_pa: 2346.5560312977905
+    power_w: 10.318900997154934
+    stuck: false
+  - slip: 0.11172774653419792
+    egp_pa: 2333.064529974002
+    power_w: 10.694602311817913
+    stuck: false
+  - slip: 0.11058711472996442
+    egp_pa: 2323.5256983136687
+    power_w: 11.073869379301541
+    stuck: false
+  - slip: 0.10946313691286629
+    egp_pa: 2317.8507148132644
+    power_w: 11.452694699435634
+    stuck: false
+  winner_radius_m: 0.17
+- soil: clayey_soil
+  terrain:
+    kind: slope
+    slope_deg: 10.0
+  metrics:
+  - slip: 0.25346684492312416
+    egp_pa: 2464.5623703926826
+    power_w: 15.687159061922841
+    stuck: false
+  - slip: 0.2517347209723106
+    egp_pa: 2428.120548427262
+    power_w: 16.43043777545307
+    stuck: false
+  - slip: 0.2499717088720508
+    egp_pa: 2396.840784115847
+    power_w: 17.174532419632477
+    stuck: false
+  - slip: 0.24812694870008056
+    egp_pa: 2370.364965266054
+    power_w: 17.91202294131241
+    stuck: false
+  - slip: 0.2463890199353763
+    egp_pa: 2348.3889469259498
+    power_w: 18.655096715594166
+    stuck: false
+  - slip: 0.24458808599700096
+    egp_pa: 2330.696864407672
+    power_w: 19.3953749768122
+    stuck: false
+  - slip: 0.2428485107718311
+    egp_pa: 2317.0857536903636
+    power_w: 20.13627158337023
+    stuck: false
+  - slip: 0.24102106522884162
+    egp_pa: 2307.4390992057583
+    power_w: 20.872300131694736
+    stuck: false
+  - slip: 0.23922955700755674
+    egp_pa: 2301.6452994109286
+    power_w: 21.607546478596912
+    stuck: false
+  winner_radius_m: 0.14500000000000002
 - soil: clayey_soil
   terrain:
     kind: slope
     slope_deg: 15.0
   metrics:
-  - slip: 0.42456346051033006
-    egp_pa: 2439.3278758522015
-    power_w: 22.351517280150244
+  - slip: 0.42417719559752715
+    egp_pa: 2440.3703895384547
+    power_w: 22.346217379490096
     stuck: false
-  - slip: 0.42352044613802503
-    egp_pa: 2402.461589006423
-    power_w: 23.455896463502533
+  - slip: 0.42329189240484083
+    egp_pa: 2403.5034915607025
+    power_w: 23.454588167326158
     stuck: false
-  - slip: 0.4223346588876306
-    egp_pa: 2370.7784830827263
-    power_w: 24.561030444189385
+  - slip: 0.42200359201268084
+    egp_pa: 2371.8583855242687
+    power_w: 24.555054518453023
     stuck: false
-  - slip: 0.4210219321743652
-    egp_pa: 2343.918765549029
-    power_w: 25.66276060915896
+  - slip: 0.4209418114496189
+    egp_pa: 2344.9909058269177
+    power_w: 25.66353820096905
     stuck: false
-  - slip: 0.4196130752458329
-    egp_pa: 2321.5815011024956
-    power_w: 26.76380758883862
+  - slip: 0.41945443340555505
+    egp_pa: 2322.6905444694926
+    power_w: 26.758715773546037
     stuck: false
-  - slip: 0.4181835008734429
-    egp_pa: 2303.5192972957957
-    power_w: 27.863611347135247
+  - slip: 0.41789401738511645
+    egp_pa: 2304.67094243768
+    power_w: 27.858720646154296
     stuck: false
-  - slip: 0.41657883994087624
-    egp_pa: 2289.566842215334
-    power_w: 28.957354962414843
+  - slip: 0.416391485923917
+    egp_pa: 2290.7335537715185
+    power_w: 28.9529411320019
     stuck: false
-  - slip: 0.41505112927441773
-    egp_pa: 2279.5463154727004
-    power_w: 30.053313641589448
+  - slip: 0.4147692097568329
+    egp_pa: 2280.75547517563
+    power_w: 30.04910217064228
     stuck: false
-  - slip: 0.41356628288004876
-    egp_pa: 2273.361990915243
-    power_w: 31.148310894853353
+  - slip: 0.4135037485981825
+    egp_pa: 2274.5771307629093
+    power_w: 31.149348964707258
     stuck: false
   winner_radius_m: 0.13
 - soil: clayey_soil
@@ -1208,41 +1208,41 @@ cells:
     kind: slope
     slope_deg: 20.0
   metrics:
-  - slip: 0.6498599152064505
-    egp_pa: 2418.0074682644663
-    power_w: 27.92096129273412
+  - slip: 0.6496939365978222
+    egp_pa: 2419.993069866921
+    power_w: 27.921601039014398
     stuck: true
-  - slip: 0.6623426883348719
-    egp_pa: 2372.067260954051
-    power_w: 29.51500120242834
+  - slip: 0.6617948280644655
+    egp_pa: 2373.484073154457
+    power_w: 29.506507577744987
     stuck: true
-  - slip: 0.6695654567705905
-    egp_pa: 2339.5120297605886
-    power_w: 31.060149589690674
+  - slip: 0.6692188137734197
+    egp_pa: 2340.9884091081503
+    power_w: 31.052432422536107
     stuck: true
-  - slip: 0.6714964982011442
-    egp_pa: 2311.9009493109193
-    power_w: 32.51209902107176
+  - slip: 0.671023640385426
+    egp_pa: 2313.772787636666
+    power_w: 32.50273728690217
     stuck: true
-  - slip: 0.6732646870361744
-    egp_pa: 2288.8301779428502
-    power_w: 33.963637146709736
+  - slip: 0.6724361810104806
+    egp_pa: 2290.3575616758767
+    power_w: 33.948509853146405
     stuck: true
-  - slip: 0.674798039702185
-    egp_pa: 2271.039300340979
-    power_w: 35.40643555985828
+  - slip: 0.6747493249723361
+    egp_pa: 2273.2690170920237
+    power_w: 35.40268360621197
     stuck: true
-  - slip: 0.6764517365926291
-    egp_pa: 2256.847669312334
-    power_w: 36.85241456568173
+  - slip: 0.6757030982474138
+    egp_pa: 2258.276902462607
+    power_w: 36.840246057468576
     stuck: true
-  - slip: 0.6778332183131625
-    egp_pa: 2246.643568927543
-    power_w: 38.28868879672929
+  - slip: 0.6772961607436652
+    egp_pa: 2248.452470599855
+    power_w: 38.28092116034033
     stuck: true
-  - slip: 0.6791677571787756
-    egp_pa: 2240.285512678343
-    power_w: 39.72241659854019
+  - slip: 0.678426836725846
+    egp_pa: 2241.651187304106
+    power_w: 39.710538991729365
     stuck: true
   winner_radius_m: null
 - soil: clayey_soil
@@ -1250,41 +1250,41 @@ cells:
     kind: slope
     slope_deg: 25.0
   metrics:
-  - slip: 0.6519172516563226
-    egp_pa: 2505.3592614723007
-    power_w: 28.62262505510349
+  - slip: 0.6490191569719741
+    egp_pa: 2521.5981280133924
+    power_w: 28.664362285313167
     stuck: true
-  - slip: 0.6587377734598152
-    egp_pa: 2479.4208919146854
-    power_w: 30.141612322001237
+  - slip: 0.6561198510093067
+    egp_pa: 2495.8626241200204
+    power_w: 30.18067787776627
     stuck: true
-  - slip: 0.667061074696544
-    egp_pa: 2451.3538267317613
-    power_w: 31.679017122242026
+  - slip: 0.6650030073823486
+    egp_pa: 2466.0621728378137
+    power_w: 31.74614694205519
     stuck: true
-  - slip: 0.6737726178053993
-    egp_pa: 2431.3310835157804
-    power_w: 33.21147386142535
+  - slip: 0.6720398094324853
+    egp_pa: 2445.8174996425905
+    power_w: 33.279248327805774
     stuck: true
-  - slip: 0.6847406513407474
-    egp_pa: 2406.7432906048875
-    power_w: 34.83564743591733
+  - slip: 0.6813440966263032
+    egp_pa: 2429.6555258570197
+    power_w: 34.886422757164375
     stuck: true
-  - slip: 0.6950227594513878
-    egp_pa: 2386.647776575125
-    power_w: 36.448803750724885
+  - slip: 0.6908846134976163
+    egp_pa: 2412.9523254620717
+    power_w: 36.49438984368342
     stuck: true
-  - slip: 0.7060129304391177
-    egp_pa: 2359.5544764616634
-    power_w: 38.05101059999639
+  - slip: 0.7030929256539663
+    egp_pa: 2380.0816456170623
+    power_w: 38.135011848261186
     stuck: true
-  - slip: 0.707391607195336
-    egp_pa: 2373.4946957099096
-    power_w: 39.48556698708031
+  - slip: 0.7013468129915074
+    egp_pa: 2402.8834723084783
+    power_w: 39.47590949216099
     stuck: true
-  - slip: 0.6890491089842161
-    egp_pa: 2443.823859742155
-    power_w: 40.50308003000611
+  - slip: 0.6904514300636729
+    egp_pa: 2449.355059621049
+    power_w: 40.621892811266775
     stuck: true
   winner_radius_m: null
 - soil: clayey_soil
@@ -1293,40 +1293,40 @@ cells:
     slope_deg: 30.0
   metrics:
   - slip: 1.0
-    egp_pa: 2656.759525055304
-    power_w: 24.68396563710902
+    egp_pa: 2657.9339934236323
+    power_w: 24.616875202681967
     stuck: true
   - slip: 1.0
-    egp_pa: 2610.209558887121
-    power_w: 25.489337413538234
+    egp_pa: 2617.424311785763
+    power_w: 25.53388111980686
     stuck: true
   - slip: 1.0
-    egp_pa: 2574.4468645345714
-    power_w: 26.31575913605696
+    egp_pa: 2577.281583235745
+    power_w: 26.31194158273672
     stuck: true
   - slip: 1.0
-    egp_pa: 2543.7501241387695
-    power_w: 27.144229738884366
+    egp_pa: 2548.3679630201505
+    power_w: 27.168555459227385
     stuck: true
   - slip: 1.0
-    egp_pa: 2517.6271280964584
-    power_w: 28.05391556563394
+    egp_pa: 2520.890605990883
+    power_w: 28.04217897577875
     stuck: true
   - slip: 1.0
-    egp_pa: 2497.937239946547
-    power_w: 28.879812044080822
+    egp_pa: 2498.089686497816
+    power_w: 28.806776648164202
     stuck: true
   - slip: 1.0
-    egp_pa: 2481.0227649772523
-    power_w: 29.755386197942773
+    egp_pa: 2484.98203819506
+    power_w: 29.624114831302784
     stuck: true
   - slip: 1.0
-    egp_pa: 2468.911097449607
-    power_w: 30.657246201907522
+    egp_pa: 2475.9814345800864
+    power_w: 30.558535153459076
     stuck: true
   - slip: 1.0
-    egp_pa: 2463.6135427062823
-    power_w: 31.470593810219764
+    egp_pa: 2464.739017194686
+    power_w: 31.475298296724244
     stuck: true
   winner_radius_m: null
 - soil: clayey_soil
@@ -1334,41 +1334,41 @@ cells:
     kind: obstacle
     height_m: 0.05
   metrics:
-  - slip: 0.013289879409228397
-    egp_pa: 2486.4523255055847
-    power_w: 1.0395536989996266
+  - slip: 0.013335227945831798
+    egp_pa: 2486.3776159942977
+    power_w: 1.041049800461308
     stuck: false
-  - slip: 0.012864816716388157
-    egp_pa: 2449.9542974604233
-    power_w: 1.0620967083787787
+  - slip: 0.012905125283575292
+    egp_pa: 2449.878952696394
+    power_w: 1.0624346824064792
     stuck: false
-  - slip: 0.012440015347940427
-    egp_pa: 2418.6207324918482
-    power_w: 1.0826597737952748
+  - slip: 0.012475484385644033
+    egp_pa: 2418.5454048193474
+    power_w: 1.0818414809658814
     stuck: false
-  - slip: 0.012069726501267787
-    egp_pa: 2392.0991822852666
-    power_w: 1.1053197646598258
+  - slip: 0.01210806950074166
+    egp_pa: 2392.018898843105
+    power_w: 1.1049966677599543
     stuck: false
-  - slip: 0.011736923239456451
-    egp_pa: 2370.0997811896436
-    power_w: 1.1285454327114388
+  - slip: 0.011767487541848932
+    egp_pa: 2370.015601810019
+    power_w: 1.1286815716956455
     stuck: false
-  - slip: 0.0114127450156371
-    egp_pa: 2352.389174279105
-    power_w: 1.1505845457165054
+  - slip: 0.011514662665270315
+    egp_pa: 2352.303085467224
+    power_w: 1.1565110342748732
     stuck: false
-  - slip: 0.011148840741984661
-    egp_pa: 2338.7848328083774
-    power_w: 1.1774650625376508
+  - slip: 0.011180787922403653
+    egp_pa: 2338.6946145375823
+    power_w: 1.1768297487093624
     stuck: false
-  - slip: 0.01086375229270019
-    egp_pa: 2329.147696091573
-    power_w: 1.2002963710725685
+  - slip: 0.010884673336722368
+    egp_pa: 2329.0536440134947
+    power_w: 1.1986813653478152
     stuck: false
-  - slip: 0.010635336727103121
-    egp_pa: 2323.3843318928434
-    power_w: 1.2274613490690771
+  - slip: 0.010679170302747884
+    egp_pa: 2323.288160572593
+    power_w: 1.2269807702621467
     stuck: false
   winner_radius_m: 0.17
 - soil: clayey_soil
@@ -1376,41 +1376,41 @@ cells:
     kind: obstacle
     height_m: 0.1
   metrics:
-  - slip: 0.02793530192490679
-    egp_pa: 2494.2048939683173
-    power_w: 1.8766369595431118
+  - slip: 0.028112951107747086
+    egp_pa: 2493.955150346131
+    power_w: 1.877068404035373
     stuck: false
-  - slip: 0.0270855062271021
-    egp_pa: 2457.3444061462883
-    power_w: 1.9157611932946927
+  - slip: 0.027221803879003095
+    egp_pa: 2457.0606367602595
+    power_w: 1.9200836760049296
     stuck: false
-  - slip: 0.02620249142333744
-    egp_pa: 2425.6814031337467
-    power_w: 1.9526078497898756
+  - slip: 0.026457929268103312
+    egp_pa: 2425.4068771489624
+    power_w: 1.9564151205255886
     stuck: false
-  - slip: 0.025545684925839918
-    egp_pa: 2398.8744475861963
-    power_w: 1.9976315214734712
+  - slip: 0.025803641073113087
+    egp_pa: 2398.581617342825
+    power_w: 2.0048537745877377
     stuck: false
-  - slip: 0.024840743196919386
-    egp_pa: 2376.616141708884
-    power_w: 2.035633596461677
+  - slip: 0.025050804874112504
+    egp_pa: 2376.312515661206
+    power_w: 2.0351788295343516
     stuck: false
-  - slip: 0.024288140260517233
-    egp_pa: 2358.6748904043625
-    power_w: 2.084077270650945
+  - slip: 0.02447192815271411
+    egp_pa: 2358.352417573255
+    power_w: 2.088912129275565
     stuck: false
-  - slip: 0.023721162930222143
-    egp_pa: 2344.8593375655105
-    power_w: 2.128486497377314
+  - slip: 0.02378131482991075
+    egp_pa: 2344.522393918488
+    power_w: 2.121920541853627
     stuck: false
-  - slip: 0.023232700016371774
-    egp_pa: 2335.044346448015
-    power_w: 2.1740108714013724
+  - slip: 0.023398060788160518
+    egp_pa: 2334.703943864787
+    power_w: 2.1741087506204604
     stuck: false
-  - slip: 0.02278413108410818
-    egp_pa: 2329.115581404218
-    power_w: 2.2235558784351523
+  - slip: 0.022855718546028178
+    egp_pa: 2328.7548282233433
+    power_w: 2.218586753236741
     stuck: false
   winner_radius_m: 0.17
 - soil: clayey_soil
@@ -1418,41 +1418,41 @@ cells:
     kind: obstacle
     height_m: 0.15
   metrics:
-  - slip: 0.054663260546979696
-    egp_pa: 2507.7463957046225
-    power_w: 3.3798497387004267
+  - slip: 0.05505496796149273
+    egp_pa: 2507.885733435333
+    power_w: 3.3807141826558955
     stuck: false
-  - slip: 0.052861187564679224
-    egp_pa: 2472.5998976645783
-    power_w: 3.4422065509103073
+  - slip: 0.05311585547599041
+    egp_pa: 2472.1614081635457
+    power_w: 3.4433860096965736
     stuck: false
-  - slip: 0.051238607116001554
-    egp_pa: 2440.9184533613593
-    power_w: 3.51012384273981
+  - slip: 0.05169585645562014
+    egp_pa: 2442.0144170653875
+    power_w: 3.5116270060385113
     stuck: false
-  - slip: 0.04967069188755371
-    egp_pa: 2414.133569631398
-    power_w: 3.574482604089078
+  - slip: 0.05012565713324051
+    egp_pa: 2414.7474396288344
+    power_w: 3.580017485786521
     stuck: false
-  - slip: 0.048372251622525654
-    egp_pa: 2392.1564302679494
-    power_w: 3.647387435869279
+  - slip: 0.04889698298111029
+    egp_pa: 2392.895433981684
+    power_w: 3.6523049290667644
     stuck: false
-  - slip: 0.04715988991759117
-    egp_pa: 2374.867681448777
-    power_w: 3.7221854552346727
+  - slip: 0.04731594422166165
+    egp_pa: 2375.4636711131157
+    power_w: 3.715288594502936
     stuck: false
-  - slip: 0.046158621720597044
-    egp_pa: 2362.046496153526
-    power_w: 3.7926558669147212
+  - slip: 0.04690751673854613
+    egp_pa: 2363.348505637088
+    power_w: 3.804949174210077
     stuck: false
-  - slip: 0.04528826579385383
-    egp_pa: 2352.4601977009743
-    power_w: 3.8808702304514435
+  - slip: 0.0455761497713742
+    egp_pa: 2353.9054450633325
+    power_w: 3.877966024658112
     stuck: false
-  - slip: 0.04438177040202465
-    egp_pa: 2347.3130144770216
-    power_w: 3.9594371182558517
+  - slip: 0.044748293940713134
+    egp_pa: 2348.6449074493057
+    power_w: 3.9617660105206256
     stuck: false
   winner_radius_m: 0.17
 - soil: clayey_soil
@@ -1460,82 +1460,82 @@ cells:
     kind: obstacle
     height_m: 0.2
   metrics:
-  - slip: 0.10043136295363636
-    egp_pa: 2554.4865331737838
-    power_w: 5.740486497187232
+  - slip: 0.10089399043169851
+    egp_pa: 2558.7007091697606
+    power_w: 5.737310124177338
     stuck: false
-  - slip: 0.09709435529741355
-    egp_pa: 2518.7404288999846
-    power_w: 5.825379184769361
+  - slip: 0.09787102038426583
+    egp_pa: 2523.082629065606
+    power_w: 5.83021478691476
     stuck: false
-  - slip: 0.09398027685693976
-    egp_pa: 2487.389338945076
-    power_w: 5.914195698970025
+  - slip: 0.09443562945059301
+    egp_pa: 2490.3018214319663
+    power_w: 5.921542305478049
     stuck: false
-  - slip: 0.09125947831052927
-    egp_pa: 2460.3716748418433
-    power_w: 6.014480392752634
+  - slip: 0.09147350244653484
+    egp_pa: 2463.5735786182277
+    power_w: 6.008407643111479
     stuck: false
-  - slip: 0.08893606231723211
-    egp_pa: 2438.9537033703764
-    power_w: 6.1233513620020465
+  - slip: 0.08906006013894734
+    egp_pa: 2441.9853333515553
+    power_w: 6.112848352459197
     stuck: false
-  - slip: 0.08658518937816632
-    egp_pa: 2421.267060474258
-    power_w: 6.228304057907396
+  - slip: 0.08683195077226842
+    egp_pa: 2423.5424759402267
+    power_w: 6.213651321727632
     stuck: false
-  - slip: 0.08452034178445306
-    egp_pa: 2407.7321279317052
-    power_w: 6.334856884516983
+  - slip: 0.08529458592043215
+    egp_pa: 2411.324453588803
+    power_w: 6.341502613595646
     stuck: false
-  - slip: 0.08284451732262578
-    egp_pa: 2398.4471763660713
-    power_w: 6.45882198595821
+  - slip: 0.0829290599850397
+    egp_pa: 2403.260652814319
+    power_w: 6.440912939505706
     stuck: false
-  - slip: 0.08125333818362988
-    egp_pa: 2393.423599955908
-    power_w: 6.575689827823538
+  - slip: 0.08157125615935319
+    egp_pa: 2397.716458664924
+    power_w: 6.575322345796254
     stuck: false
   winner_radius_m: 0.17
 - soil: mars_simulant
   terrain:
     kind: flat
   metrics:
-  - slip: 0.003881450261779307
-    egp_pa: 2483.6583358357325
-    power_w: 2.586336314174123
+  - slip: 0.0038814268482542016
+    egp_pa: 2483.6583245601637
+    power_w: 2.5863392206627664
     stuck: false
-  - slip: 0.003977661471523514
-    egp_pa: 2447.2912462083036
-    power_w: 2.611835736897048
+  - slip: 0.003977638556351934
+    egp_pa: 2447.2912359303114
+    power_w: 2.6118386636390563
     stuck: false
-  - slip: 0.004062458557791385
-    egp_pa: 2416.0757971164594
-    power_w: 2.636780749384267
+  - slip: 0.004062436441358467
+    egp_pa: 2416.075787559989
+    power_w: 2.6367836961717974
     stuck: false
-  - slip: 0.004137712543888072
-    egp_pa: 2389.659493601147
-    power_w: 2.6611969769246144
+  - slip: 0.004137690835766043
+    egp_pa: 2389.659484777279
+    power_w: 2.6611999440417495
     stuck: false
-  - slip: 0.004204974093049686
-    egp_pa: 2367.7542819243417
-    power_w: 2.68510852357178
+  - slip: 0.004204952785374204
+    egp_pa: 2367.754273720082
+    power_w: 2.685111510975216
     stuck: false
-  - slip: 0.004265536431962852
-    egp_pa: 2350.128319825389
-    power_w: 2.708538042320558
+  - slip: 0.004265516500627055
+    egp_pa: 2350.128311809118
+    power_w: 2.708541049264904
     stuck: false
-  - slip: 0.0043204845185103235
-    egp_pa: 2336.599620873325
-    power_w: 2.7315068139696637
+  - slip: 0.0043204650597313205
+    egp_pa: 2336.5996132756623
+    power_w: 2.731509840982219
     stuck: false
-  - slip: 0.004370733773599353
-    egp_pa: 2327.03123607931
-    power_w: 2.7540348294424017
+  - slip: 0.004370714705520064
+    egp_pa: 2327.0312288592027
+    power_w: 2.754037876476994
     stuck: false
-  - slip: 0.004417060824239369
-    egp_pa: 2321.327728339762
-    power_w: 2.7761408721750604
+  - slip: 0.004417042308825274
+    egp_pa: 2321.327721381206
+    power_w: 2.77614393899949
     stuck: false
   winner_radius_m: 0.13
 - soil: mars_simulant
@@ -1543,41 +1543,41 @@ cells:
     kind: slope
     slope_deg: 5.0
   metrics:
-  - slip: 0.05636821190067139
-    egp_pa: 2479.5261435961734
-    power_w: 10.443040305756938
+  - slip: 0.056349871528958484
+    egp_pa: 2479.955540347312
+    power_w: 10.443087914378605
     stuck: false
-  - slip: 0.05654304693234572
-    egp_pa: 2443.185270074463
-    power_w: 10.831747713095286
+  - slip: 0.05650411826864014
+    egp_pa: 2443.626954424721
+    power_w: 10.82993078858935
     stuck: false
-  - slip: 0.05672573182351281
-    egp_pa: 2411.9943985908917
-    power_w: 11.220802956201638
+  - slip: 0.056700566106214746
+    egp_pa: 2412.4435774368753
+    power_w: 11.219889058274141
     stuck: false
-  - slip: 0.05689050692735448
-    egp_pa: 2385.6043794638445
-    power_w: 11.60756577321804
+  - slip: 0.056862400880055834
+    egp_pa: 2386.064364422032
+    power_w: 11.60669380583156
     stuck: false
-  - slip: 0.05706935126495741
-    egp_pa: 2363.722681414529
-    power_w: 11.994619432645603
+  - slip: 0.05705340174760159
+    egp_pa: 2364.191919101835
+    power_w: 11.994922879920528
     stuck: false
-  - slip: 0.05724452835374983
-    egp_pa: 2346.119348843459
-    power_w: 12.380275897740486
+  - slip: 0.05722203176019203
+    egp_pa: 2346.6007150422106
+    power_w: 12.379539336897965
     stuck: false
-  - slip: 0.05742247008811977
-    egp_pa: 2332.6119459639003
-    power_w: 12.764931618665734
+  - slip: 0.05738369214940151
+    egp_pa: 2333.107073021654
+    power_w: 12.762678904293876
     stuck: false
-  - slip: 0.05761214519300478
-    egp_pa: 2323.061686852607
-    power_w: 13.14902394408783
+  - slip: 0.05757787803479177
+    egp_pa: 2323.5698115536497
+    power_w: 13.147847963214875
     stuck: false
-  - slip: 0.05780244657462747
-    egp_pa: 2317.3751370849604
-    power_w: 13.531568616343904
+  - slip: 0.05776873237428783
+    egp_pa: 2317.896801410017
+    power_w: 13.530197613038984
     stuck: false
   winner_radius_m: 0.13
 - soil: mars_simulant
@@ -1585,41 +1585,41 @@ cells:
     kind: slope
     slope_deg: 10.0
   metrics:
-  - slip: 0.11763748186497745
-    egp_pa: 2463.4347266877453
-    power_w: 18.064289438425554
+  - slip: 0.11756470411866837
+    egp_pa: 2464.2228588961134
+    power_w: 18.061879370462453
     stuck: false
-  - slip: 0.11817665153194236
-    egp_pa: 2427.0284134943013
-    power_w: 18.814322020245815
+  - slip: 0.11811534080796056
+    egp_pa: 2427.8303591655103
+    power_w: 18.812080349070264
     stuck: false
-  - slip: 0.11869839696198474
-    egp_pa: 2395.7781210095027
-    power_w: 19.562370829746655
+  - slip: 0.11865289190861594
+    egp_pa: 2396.5936050478945
+    power_w: 19.560736079366492
     stuck: false
-  - slip: 0.11925915813607553
-    egp_pa: 2369.3151740170038
-    power_w: 20.31115801534841
+  - slip: 0.1191690132729305
+    egp_pa: 2370.1593976830086
+    power_w: 20.306834813667088
     stuck: false
-  - slip: 0.11981429316284035
-    egp_pa: 2347.361440958025
-    power_w: 21.05770373071062
+  - slip: 0.11974128635470817
+    egp_pa: 2348.2194536896295
+    power_w: 21.055486163895633
     stuck: false
-  - slip: 0.12036900074615176
-    egp_pa: 2329.680043576606
-    power_w: 21.801864243211348
+  - slip: 0.12031884899073068
+    egp_pa: 2330.5560194108325
+    power_w: 21.799227028582113
     stuck: false
-  - slip: 0.12096753772592576
-    egp_pa: 2316.0801406999667
-    power_w: 22.546353568291178
+  - slip: 0.12088190741574512
+    egp_pa: 2316.9843925765945
+    power_w: 22.542720643710574
     stuck: false
-  - slip: 0.1215756742406242
-    egp_pa: 2306.430595658915
-    power_w: 23.28785582708877
+  - slip: 0.12154441039669124
+    egp_pa: 2307.3443210667137
+    power_w: 23.288568003215538
     stuck: false
-  - slip: 0.12222841207110806
-    egp_pa: 2300.6259851067152
-    power_w: 24.030610190867545
+  - slip: 0.12214097419925536
+    egp_pa: 2301.577162138257
+    power_w: 24.0256734185663
     stuck: false
   winner_radius_m: 0.13
 - soil: mars_simulant
@@ -1627,41 +1627,41 @@ cells:
     kind: slope
     slope_deg: 15.0
   metrics:
-  - slip: 0.19144193881667285
-    egp_pa: 2436.9897477445493
-    power_w: 25.34090966434008
+  - slip: 0.19132318528053113
+    egp_pa: 2438.062319992876
+    power_w: 25.3372319535875
     stuck: false
-  - slip: 0.19286276975194339
-    egp_pa: 2400.352463908655
-    power_w: 26.448362863523528
+  - slip: 0.19275576156030194
+    egp_pa: 2401.442892548259
+    power_w: 26.44646900566348
     stuck: false
-  - slip: 0.19420352949206698
-    egp_pa: 2368.8973263134203
-    power_w: 27.548382740557503
+  - slip: 0.19413536460527156
+    egp_pa: 2370.0042906361505
+    power_w: 27.547967383923055
     stuck: false
-  - slip: 0.1956223167718161
-    egp_pa: 2342.226874458187
-    power_w: 28.64945303964429
+  - slip: 0.19551123216524705
+    egp_pa: 2343.3666387748685
+    power_w: 28.645271452338967
     stuck: false
-  - slip: 0.19707099883387266
-    egp_pa: 2320.053365865291
-    power_w: 29.75003062122165
+  - slip: 0.19698968514840964
+    egp_pa: 2321.2115012426825
+    power_w: 29.74779202983199
     stuck: false
-  - slip: 0.198510019209882
-    egp_pa: 2302.1567201577573
-    power_w: 30.845015289381887
+  - slip: 0.19840882099003418
+    egp_pa: 2303.341751918102
+    power_w: 30.844152182246184
     stuck: false
-  - slip: 0.20006421889853987
-    egp_pa: 2288.3151507171783
-    power_w: 31.942541287124207
+  - slip: 0.19989452322050064
+    egp_pa: 2289.548187439122
+    power_w: 31.936060798467388
     stuck: false
-  - slip: 0.20165577029980483
-    egp_pa: 2278.408374286175
-    power_w: 33.03773492744764
+  - slip: 0.20160933126212877
+    egp_pa: 2279.6437174199095
+    power_w: 33.03661711884113
     stuck: false
-  - slip: 0.20328416200134933
-    egp_pa: 2272.336437712212
-    power_w: 34.12917863853478
+  - slip: 0.20323390239757844
+    egp_pa: 2273.6059465239136
+    power_w: 34.12743789732296
     stuck: false
   winner_radius_m: 0.13
 - soil: mars_simulant
@@ -1669,41 +1669,41 @@ cells:
     kind: slope
     slope_deg: 20.0
   metrics:
-  - slip: 0.2828183490205897
-    egp_pa: 2402.1338513757705
-    power_w: 32.174555649027006
+  - slip: 0.28261099426057057
+    egp_pa: 2403.438161859622
+    power_w: 32.169479848546025
     stuck: false
-  - slip: 0.2857086506382639
-    egp_pa: 2365.0660335249813
-    power_w: 33.621780841104
+  - slip: 0.28558905000275825
+    egp_pa: 2366.36822175725
+    power_w: 33.62009832213606
     stuck: false
-  - slip: 0.2885984041700465
-    egp_pa: 2333.185048662662
-    power_w: 35.06665915875762
+  - slip: 0.288529218130887
+    egp_pa: 2334.5039568285897
+    power_w: 35.06587073096067
     stuck: false
-  - slip: 0.2915695099669681
-    egp_pa: 2306.1041703160536
-    power_w: 36.51009407311532
+  - slip: 0.2914427407271791
+    egp_pa: 2307.4657079747585
+    power_w: 36.50760772698664
     stuck: false
-  - slip: 0.29459216867178467
-    egp_pa: 2283.5268735317427
-    power_w: 37.951889894165376
+  - slip: 0.2942984767706593
+    egp_pa: 2284.9600273802257
+    power_w: 37.942907867928014
     stuck: false
-  - slip: 0.2976239524949312
-    egp_pa: 2265.2308217337472
-    power_w: 39.38674627711915
+  - slip: 0.29761909404819287
+    egp_pa: 2266.623865022335
+    power_w: 39.38871277653776
     stuck: false
-  - slip: 0.3007742136453074
-    egp_pa: 2250.984641015749
-    power_w: 40.82163061704852
+  - slip: 0.30054227929495375
+    egp_pa: 2252.478848490715
+    power_w: 40.81037634522608
     stuck: false
-  - slip: 0.30411532061368635
-    egp_pa: 2240.6391441600817
-    power_w: 42.25607188552014
+  - slip: 0.3038737138029121
+    egp_pa: 2242.1568670556853
+    power_w: 42.24947773125861
     stuck: false
-  - slip: 0.30742956709430386
-    egp_pa: 2234.1269079505314
-    power_w: 43.68319845741503
+  - slip: 0.3073540094857791
+    egp_pa: 2235.6380906798927
+    power_w: 43.68466032755806
     stuck: false
   winner_radius_m: 0.13
 - soil: mars_simulant
@@ -1711,41 +1711,41 @@ cells:
     kind: slope
     slope_deg: 25.0
   metrics:
-  - slip: 0.40123247519339916
-    egp_pa: 2361.1036122476403
-    power_w: 38.46839137393156
+  - slip: 0.40094058326376497
+    egp_pa: 2362.567439645096
+    power_w: 38.46259439011651
     stuck: false
-  - slip: 0.4063538638192901
-    egp_pa: 2323.326270015572
-    power_w: 40.24215735034018
+  - slip: 0.4062705860473672
+    egp_pa: 2324.774287495746
+    power_w: 40.239460318817066
     stuck: false
-  - slip: 0.4117022317473021
-    egp_pa: 2290.7356872127075
-    power_w: 42.01615534386359
+  - slip: 0.4115740684108422
+    egp_pa: 2292.2353857117346
+    power_w: 42.01138022027003
     stuck: false
-  - slip: 0.4170095621097163
-    egp_pa: 2263.0093040490556
-    power_w: 43.78499371780043
+  - slip: 0.4169094195494761
+    egp_pa: 2264.525242472364
+    power_w: 43.782904409706994
     stuck: false
-  - slip: 0.4222388394922419
-    egp_pa: 2239.8359772019253
-    power_w: 45.54695237121031
+  - slip: 0.4221501766787443
+    egp_pa: 2241.3762474632094
+    power_w: 45.54680554001415
     stuck: false
-  - slip: 0.42787785155120667
-    egp_pa: 2220.8686288698964
-    power_w: 47.31368073411253
+  - slip: 0.4277114028714848
+    egp_pa: 2222.4680122662107
+    power_w: 47.30836491753165
     stuck: false
-  - slip: 0.43334000158928204
-    egp_pa: 2206.0249617063564
-    power_w: 49.06808118688671
+  - slip: 0.4330641811110982
+    egp_pa: 2207.6768537971984
+    power_w: 49.062386097018035
     stuck: false
-  - slip: 0.4391211375180732
-    egp_pa: 2195.048920159467
-    power_w: 50.82534676858111
+  - slip: 0.43866972437954804
+    egp_pa: 2196.7957845050532
+    power_w: 50.80936843430122
     stuck: false
-  - slip: 0.445036832623031
-    egp_pa: 2187.868931837072
-    power_w: 52.57689564578048
+  - slip: 0.4449423864546053
+    egp_pa: 2189.5831524453056
+    power_w: 52.57316235749855
     stuck: false
   winner_radius_m: 0.13
 - soil: mars_simulant
@@ -1753,41 +1753,41 @@ cells:
     kind: slope
     slope_deg: 30.0
   metrics:
-  - slip: 0.5831076169119597
-    egp_pa: 2316.3119335173656
-    power_w: 44.14401548626638
+  - slip: 0.5826403058742629
+    egp_pa: 2317.8995639396194
+    power_w: 44.13405309227823
     stuck: false
-  - slip: 0.5930685656406763
-    egp_pa: 2277.4201719613907
-    power_w: 46.2312245014369
+  - slip: 0.592801505555566
+    egp_pa: 2278.9920702576414
+    power_w: 46.230675572205314
     stuck: false
-  - slip: 0.6032578693821571
-    egp_pa: 2243.8398921723096
-    power_w: 48.31553162280959
+  - slip: 0.6023170170110116
+    egp_pa: 2245.5869449291445
+    power_w: 48.29863641631656
     stuck: false
-  - slip: 0.6137210808641761
-    egp_pa: 2215.1649827844526
-    power_w: 50.39345786979801
+  - slip: 0.6128839651813601
+    egp_pa: 2216.9466107897015
+    power_w: 50.37944790502922
     stuck: false
-  - slip: 0.6244487505057962
-    egp_pa: 2191.100315200433
-    power_w: 52.461757366954544
+  - slip: 0.6238490830870332
+    egp_pa: 2192.925471308776
+    power_w: 52.44314825126041
     stuck: false
-  - slip: 0.6367200008024131
-    egp_pa: 2171.2693972492248
-    power_w: 54.52930309174623
+  - slip: 0.6364364086473199
+    egp_pa: 2173.0760573210227
+    power_w: 54.52617636767511
     stuck: false
   - slip: 1.0
-    egp_pa: 2434.164258670082
-    power_w: 45.968608932712854
+    egp_pa: 2432.2404170049713
+    power_w: 45.97896467951326
     stuck: true
   - slip: 1.0
-    egp_pa: 2434.640031777014
-    power_w: 44.987181373475124
+    egp_pa: 2431.548988538126
+    power_w: 45.008811441826886
     stuck: true
   - slip: 1.0
-    egp_pa: 2434.486420814763
-    power_w: 44.859538941877545
+    egp_pa: 2432.298408861585
+    power_w: 44.897655899655255
     stuck: true
   winner_radius_m: 0.13
 - soil: mars_simulant
@@ -1795,41 +1795,41 @@ cells:
     kind: obstacle
     height_m: 0.05
   metrics:
-  - slip: 0.0072614307208457435
-    egp_pa: 2486.8956233233293
-    power_w: 2.8683938202873605
+  - slip: 0.0072616140388753955
+    egp_pa: 2486.801480486393
+    power_w: 2.866267801383447
     stuck: false
-  - slip: 0.007276271104059344
-    egp_pa: 2450.364648953598
-    power_w: 2.8992901316018522
+  - slip: 0.0073211840831931
+    egp_pa: 2450.27209724099
+    power_w: 2.9023843593058847
     stuck: false
-  - slip: 0.0073059235278713774
-    egp_pa: 2419.0047774433324
-    power_w: 2.9320877827153806
+  - slip: 0.007349429430411002
+    egp_pa: 2418.9099263770536
+    power_w: 2.9345631988586165
     stuck: false
-  - slip: 0.0073329218983920535
-    egp_pa: 2392.458132858442
-    power_w: 2.9638481902073393
+  - slip: 0.007359867892607637
+    egp_pa: 2392.359363294934
+    power_w: 2.9631004885660537
     stuck: false
-  - slip: 0.007347526516132749
-    egp_pa: 2370.4348352367706
-    power_w: 2.9950067101659608
+  - slip: 0.00738877311002292
+    egp_pa: 2370.332932034518
+    power_w: 2.9980517902346238
     stuck: false
-  - slip: 0.007369549988115058
-    egp_pa: 2352.7015239365437
-    power_w: 3.0268198726952713
+  - slip: 0.0074118322202536835
+    egp_pa: 2352.5993674585056
+    power_w: 3.030039886529309
     stuck: false
-  - slip: 0.007395235113443396
-    egp_pa: 2339.078466961796
-    power_w: 3.0587664944426884
+  - slip: 0.007413522024762517
+    egp_pa: 2338.9690755458246
+    power_w: 3.0579072493977053
     stuck: false
-  - slip: 0.0074114369885131095
-    egp_pa: 2329.4236302395443
-    power_w: 3.088807280839395
+  - slip: 0.007438854420780708
+    egp_pa: 2329.315125098318
+    power_w: 3.0879353938286584
     stuck: false
-  - slip: 0.007429684028347167
-    egp_pa: 2323.6425453573424
-    power_w: 3.119380709135188
+  - slip: 0.007467963247180738
+    egp_pa: 2323.5324112806334
+    power_w: 3.119132310675843
     stuck: false
   winner_radius_m: 0.13
 - soil: mars_simulant
@@ -1837,83 +1837,83 @@ cells:
     kind: obstacle
     height_m: 0.1
   metrics:
-  - slip: 0.01628103418396062
-    egp_pa: 2495.5545711983536
-    power_w: 3.689856770131423
+  - slip: 0.016374630344845726
+    egp_pa: 2495.2024601578873
+    power_w: 3.6885178338957076
     stuck: false
-  - slip: 0.01615461912892601
-    egp_pa: 2458.5751468766944
-    power_w: 3.7439215265940744
+  - slip: 0.01624162090707924
+    egp_pa: 2458.2059762435574
+    power_w: 3.7455943295316465
     stuck: false
-  - slip: 0.016056073128344787
-    egp_pa: 2426.8172946156983
-    power_w: 3.7985811601008885
+  - slip: 0.016176327236462635
+    egp_pa: 2426.450062890319
+    power_w: 3.802681125178841
     stuck: false
-  - slip: 0.015955572269765874
-    egp_pa: 2399.914471370854
-    power_w: 3.8522252359461584
+  - slip: 0.016018881253588507
+    egp_pa: 2399.527843832476
+    power_w: 3.8496496710862944
     stuck: false
-  - slip: 0.015901988283587288
-    egp_pa: 2377.572045462333
-    power_w: 3.9106764324672056
+  - slip: 0.015999439653846856
+    egp_pa: 2377.1935289608105
+    power_w: 3.905141410090598
     stuck: false
-  - slip: 0.0158172879836839
-    egp_pa: 2359.5541203438897
-    power_w: 3.96271949690761
+  - slip: 0.015912977463515398
+    egp_pa: 2359.156120419416
+    power_w: 3.9624269045045204
     stuck: false
-  - slip: 0.015776830014314607
-    egp_pa: 2345.6680082367225
-    power_w: 4.022672708385542
+  - slip: 0.015846642438203475
+    egp_pa: 2345.254971753763
+    power_w: 4.021207246355303
     stuck: false
-  - slip: 0.01574845095258556
-    egp_pa: 2335.7868689389807
-    power_w: 4.077485945851272
+  - slip: 0.015805290297581064
+    egp_pa: 2335.357946152006
+    power_w: 4.07829750698479
     stuck: false
-  - slip: 0.01573182307503149
-    egp_pa: 2329.804476417882
-    power_w: 4.1355704722625
+  - slip: 0.015803884840139913
+    egp_pa: 2329.364407233087
+    power_w: 4.135841670488803
     stuck: false
-  winner_radius_m: 0.16
+  winner_radius_m: 0.165
 - soil: mars_simulant
   terrain:
     kind: obstacle
     height_m: 0.15
   metrics:
-  - slip: 0.031088676125324188
-    egp_pa: 2508.3242623565925
-    power_w: 5.055753173432979
+  - slip: 0.031406484908070686
+    egp_pa: 2507.5943412082747
+    power_w: 5.0661667949498534
     stuck: false
-  - slip: 0.030756453424579847
-    egp_pa: 2470.6821979143037
-    power_w: 5.145260199611502
+  - slip: 0.030939943602773107
+    egp_pa: 2469.9128214366547
+    power_w: 5.142547403559193
     stuck: false
-  - slip: 0.030517051327987443
-    egp_pa: 2438.340478791351
-    power_w: 5.2375146763141345
+  - slip: 0.030550423470598064
+    egp_pa: 2437.520790216703
+    power_w: 5.236840437724591
     stuck: false
-  - slip: 0.030285666364210272
-    egp_pa: 2410.907587944034
-    power_w: 5.333315233013597
+  - slip: 0.030497748552885257
+    egp_pa: 2410.112433762533
+    power_w: 5.3333598895234475
     stuck: false
-  - slip: 0.030099968413406675
-    egp_pa: 2388.091533388205
-    power_w: 5.42945882072276
+  - slip: 0.03035614529088389
+    egp_pa: 2387.292413476263
+    power_w: 5.426569616977377
     stuck: false
-  - slip: 0.029864356413199525
-    egp_pa: 2369.6326648711283
-    power_w: 5.521767807553717
+  - slip: 0.030067455194379315
+    egp_pa: 2368.8100876844173
+    power_w: 5.532842176730542
     stuck: false
-  - slip: 0.02972923473540059
-    egp_pa: 2355.3799646733687
-    power_w: 5.621209935334818
+  - slip: 0.029978954739297608
+    egp_pa: 2354.5552551622795
+    power_w: 5.613059790927158
     stuck: false
-  - slip: 0.02969781938570554
-    egp_pa: 2345.176070018732
-    power_w: 5.725956429322725
+  - slip: 0.029934995877865054
+    egp_pa: 2344.32861066156
+    power_w: 5.72491272711447
     stuck: false
-  - slip: 0.02956588795362802
-    egp_pa: 2338.8826080386048
-    power_w: 5.82107825039453
+  - slip: 0.029799673501954976
+    egp_pa: 2337.995249667608
+    power_w: 5.822043472852544
     stuck: false
   winner_radius_m: 0.16
 - soil: mars_simulant
@@ -1921,41 +1921,41 @@ cells:
     kind: obstacle
     height_m: 0.2
   metrics:
-  - slip: 0.052497612249395954
-    egp_pa: 2524.0797634022483
-    power_w: 6.994225362020133
+  - slip: 0.05263270052209296
+    egp_pa: 2522.878860849059
+    power_w: 6.990096924956411
     stuck: false
-  - slip: 0.051879214642010764
-    egp_pa: 2485.612869010565
-    power_w: 7.131025366650421
+  - slip: 0.052344995296097034
+    egp_pa: 2484.4286585531936
+    power_w: 7.1374912540439555
     stuck: false
-  - slip: 0.05145147438539768
-    egp_pa: 2452.543891726777
-    power_w: 7.279612556903099
+  - slip: 0.05166743883608174
+    egp_pa: 2451.368105438159
+    power_w: 7.284487979192401
     stuck: false
-  - slip: 0.05092912264406246
-    egp_pa: 2424.455661004153
-    power_w: 7.422813158023428
+  - slip: 0.051123233042162076
+    egp_pa: 2423.2956585069987
+    power_w: 7.4272448215181885
     stuck: false
-  - slip: 0.05055351673672389
-    egp_pa: 2401.0795335991966
-    power_w: 7.5758093784664124
+  - slip: 0.05111555375534169
+    egp_pa: 2400.017279262203
+    power_w: 7.58422219206351
     stuck: false
-  - slip: 0.050206404618454215
-    egp_pa: 2382.1744986368253
-    power_w: 7.724759955298177
+  - slip: 0.0506830768474173
+    egp_pa: 2381.2413013334435
+    power_w: 7.728628358341884
     stuck: false
-  - slip: 0.05010193379415275
-    egp_pa: 2367.5651878443678
-    power_w: 7.887473831528686
+  - slip: 0.05029574298537264
+    egp_pa: 2366.353337886674
+    power_w: 7.8931189940774855
     stuck: false
-  - slip: 0.049785133785283396
-    egp_pa: 2356.9729671902337
-    power_w: 8.041987240918449
+  - slip: 0.050270222762766346
+    egp_pa: 2356.1055239571397
+    power_w: 8.04496840971306
     stuck: false
-  - slip: 0.04977301020757933
-    egp_pa: 2350.42403555674
-    power_w: 8.201903395154387
+  - slip: 0.049945787031330215
+    egp_pa: 2349.41312518811
+    power_w: 8.208773525190134
     stuck: false
-  winner_radius_m: 0.165
+  winner_radius_m: 0.16
 soil_match_threshold: 0.15

@@ -17,5 +17,5 @@ weights:                    # goodness weights (Table 4.5 needs slip 5, EGP 1, p
   power: 1.0
 run:                        # each candidate's run on each cell
   duration_s: 10.0          # simulated time, s
-  dt_s: 0.002               # plant step, s
+  dt_s: 0.005               # plant step, s (passes the plant's halving-the-step check)
   duty_pct: 50.0            # constant PWM duty of all wheels (Table 4.1)
