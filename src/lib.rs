@@ -12,5 +12,6 @@ pub mod physics;
 
 pub use error::{Error, Result};
 pub mod cli;
+pub mod control;
 pub mod plot;
 pub mod table;

@@ -1,0 +1,10 @@
+//! The deterministic decision and PWM step shared by the live node and the bag replay: a pure
+//! function of (time, inputs) with no clock reads, threads or I/O.
+
+mod controller;
+mod params;
+mod pi;
+
+pub use controller::{Controller, Decision, Rejection, Request, SimOutcome, Stats, Step, Target};
+pub use params::{ControllerParams, PiParams, StaleAction};
+pub use pi::PiTrim;
