@@ -76,6 +76,7 @@ pub fn table() -> Table {
     }
     Table::new(
         "test-fingerprint".into(),
+        "hand-made".into(),
         "tests/common".into(),
         g,
         soils,
