@@ -15,4 +15,5 @@ pub use error::{Error, Result};
 pub mod cli;
 pub mod control;
 pub mod plot;
+pub mod ros;
 pub mod table;

@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 pub mod bag;
+pub mod node;
 pub mod optimize;
 pub mod output;
 pub mod soils;
@@ -34,6 +35,8 @@ pub enum Command {
     /// Inspect rosbag2 MCAP bags.
     #[command(subcommand)]
     Bag(bag::Command),
+    /// The onboard ROS 2 node (`--ros-args` as in ROS 2; `--check` resolves and exits).
+    Node(node::Args),
 }
 
 /// Runs the command line and maps errors to exit codes (1: bad input or failed run).
@@ -45,6 +48,7 @@ pub fn main() -> ExitCode {
         Command::Optimize(a) => optimize::run(a),
         Command::Table(c) => table::run(c),
         Command::Bag(c) => bag::run(c),
+        Command::Node(a) => node::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,5 @@
+//! ROS 2 shells over ros2-client/RustDDS: the onboard node, its parameters and QoS.
+
+pub mod node;
+pub mod params;
+pub mod qos;

@@ -1,0 +1,415 @@
+//! The onboard node: a thin tokio shell over [`crate::control::Controller`]. It subscribes
+//! `terrain_class` and `wheel_state`, runs the controller, publishes `wheel_reconfig`,
+//! `pwm_setpoint` and `/diagnostics`, runs on-demand simulations off the executor
+//! (`spawn_blocking`) within their time budget, and publishes zero PWM on SIGINT/SIGTERM.
+
+use std::pin::pin;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+use anyhow::{anyhow, Context as _};
+use futures::StreamExt;
+use ros2_client::{Context, ContextOptions, Name, Node, NodeName, NodeOptions, Publisher};
+use tokio::sync::mpsc;
+
+use super::params::NodeConfig;
+use super::qos;
+use crate::control::{Controller, Request, SimOutcome, Step};
+use crate::error::Error;
+use crate::msgs::{
+    DiagnosticArray, DiagnosticStatus, Header, KeyValue, PwmSetpoint, RosMessage, TerrainClass,
+    WheelReconfig, WheelState,
+};
+use crate::table::{CandidateSimulator, OnDemand, OnDemandKey, SteadyStateSimulator, Table};
+
+/// Wall-clock time, ns since the epoch (header stamps and the controller's clock).
+fn now_ns() -> u64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map(|d| u64::try_from(d.as_nanos()).unwrap_or(u64::MAX))
+        .unwrap_or(0)
+}
+
+/// Counters the shell adds to the controller's.
+#[derive(Debug, Default)]
+struct ShellStats {
+    terrain_malformed: u64,
+    wheel_state_malformed: u64,
+    publish_errors: u64,
+    last_rejection: String,
+    last_latency_us: f64,
+    max_latency_us: f64,
+    rejected_at_last_report: u64,
+}
+
+/// The on-demand model for a table's `model` field.
+fn simulator_for(table: &Table) -> Option<Arc<dyn CandidateSimulator + Send>> {
+    match table.model.as_str() {
+        "steady" => Some(Arc::new(SteadyStateSimulator::default())),
+        _ => None,
+    }
+}
+
+fn topic<M: RosMessage>(
+    node: &Node,
+    name: &str,
+    qos: &ros2_client::QosProfile,
+) -> anyhow::Result<rustdds::Topic> {
+    let n = Name::parse(name).map_err(|e| anyhow!("topic name '{name}': {e:?}"))?;
+    node.create_topic(&n, M::message_type_name(), qos)
+        .map_err(|e| anyhow!("cannot create topic {name}: {e:?}"))
+}
+
+/// `wheel_reconfig` publisher; with `single_sample` it is replaced before each publish so
+/// that its history holds only the newest command (SPEC §9 late-joiner trap).
+struct LatchedPublisher {
+    topic: rustdds::Topic,
+    publisher: Option<Publisher<WheelReconfig>>,
+    single_sample: bool,
+}
+
+impl LatchedPublisher {
+    fn publish(&mut self, node: &mut Node, msg: WheelReconfig) -> anyhow::Result<()> {
+        if self.single_sample || self.publisher.is_none() {
+            self.publisher = None;
+            self.publisher = Some(
+                node.create_publisher(&self.topic, Some(qos::latched()))
+                    .map_err(|e| anyhow!("wheel_reconfig publisher: {e:?}"))?,
+            );
+        }
+        match &self.publisher {
+            Some(p) => p
+                .publish(msg)
+                .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}")),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Runs the node until SIGINT/SIGTERM.
+pub fn run(cfg: NodeConfig) -> anyhow::Result<()> {
+    let table =
+        Table::load(&cfg.table_file, cfg.table_fingerprint.as_deref()).with_context(|| {
+            format!(
+                "loading the table (parameter table_file = {})",
+                cfg.table_file.display()
+            )
+        })?;
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .context("starting the tokio runtime")?;
+    rt.block_on(serve(cfg, Arc::new(table)))
+}
+
+async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
+    use tokio::signal::unix::{signal, SignalKind};
+    let mut sigint = signal(SignalKind::interrupt()).context("SIGINT handler")?;
+    let mut sigterm = signal(SignalKind::terminate()).context("SIGTERM handler")?;
+
+    let context = Context::with_options(ContextOptions::new().domain_id(cfg.domain_id))
+        .map_err(|e| anyhow!("DDS participant on domain {}: {e:?}", cfg.domain_id))?;
+    let node_name = NodeName::new(&cfg.namespace, &cfg.node_name)
+        .map_err(|e| anyhow!("node name {}/{}: {e:?}", cfg.namespace, cfg.node_name))?;
+    let mut node = context
+        .new_node(node_name, NodeOptions::new().enable_rosout(false))
+        .map_err(|e| anyhow!("creating the node: {e:?}"))?;
+    let t = &cfg.topics;
+    let terrain_qos = qos::input(cfg.terrain_qos, cfg.qos_depth);
+    let wheel_qos = qos::input(cfg.wheel_state_qos, cfg.qos_depth);
+    let pwm_qos = qos::input(cfg.pwm_qos, cfg.qos_depth);
+    let diag_qos = qos::ros_default(cfg.qos_depth);
+    let terrain_topic = topic::<TerrainClass>(&node, &t.terrain_class, &terrain_qos)?;
+    let wheel_topic = topic::<WheelState>(&node, &t.wheel_state, &wheel_qos)?;
+    let reconfig_topic = topic::<WheelReconfig>(&node, &t.wheel_reconfig, &qos::latched())?;
+    let pwm_topic = topic::<PwmSetpoint>(&node, &t.pwm_setpoint, &pwm_qos)?;
+    let diag_topic = topic::<DiagnosticArray>(&node, &t.diagnostics, &diag_qos)?;
+    let terrain_sub = node
+        .create_subscription::<TerrainClass>(&terrain_topic, Some(terrain_qos))
+        .map_err(|e| anyhow!("subscribing {}: {e:?}", t.terrain_class))?;
+    let wheel_sub = node
+        .create_subscription::<WheelState>(&wheel_topic, Some(wheel_qos))
+        .map_err(|e| anyhow!("subscribing {}: {e:?}", t.wheel_state))?;
+    let pwm_pub = node
+        .create_publisher::<PwmSetpoint>(&pwm_topic, Some(pwm_qos))
+        .map_err(|e| anyhow!("publishing {}: {e:?}", t.pwm_setpoint))?;
+    let diag_pub = node
+        .create_publisher::<DiagnosticArray>(&diag_topic, Some(diag_qos))
+        .map_err(|e| anyhow!("publishing {}: {e:?}", t.diagnostics))?;
+    let mut reconfig_pub = LatchedPublisher {
+        topic: reconfig_topic,
+        publisher: None,
+        single_sample: cfg.latch_single_sample,
+    };
+    let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
+    let spin_task = tokio::spawn(async move {
+        if let Err(e) = spinner.spin().await {
+            tracing::warn!("spinner stopped: {e:?}");
+        }
+    });
+
+    let mut ctl = Controller::new(cfg.controller.clone(), Arc::clone(&table), now_ns())?;
+    let simulator = simulator_for(&table);
+    let (sim_tx, mut sim_rx) = mpsc::channel::<(OnDemandKey, SimOutcome)>(4);
+    let mut shell = ShellStats::default();
+    let fqn = if cfg.namespace == "/" {
+        format!("/{}", cfg.node_name)
+    } else {
+        format!("{}/{}", cfg.namespace, cfg.node_name)
+    };
+    tracing::info!(
+        "{fqn} on domain {}: {} → {} ({} cells, model {})",
+        cfg.domain_id,
+        t.terrain_class,
+        t.wheel_reconfig,
+        table.cells.len(),
+        table.model
+    );
+
+    let mut terrain_stream = pin!(terrain_sub.async_stream());
+    let mut wheel_stream = pin!(wheel_sub.async_stream());
+    let mut pwm_tick = tokio::time::interval(Duration::from_secs_f64(1.0 / cfg.pwm_rate_hz));
+    pwm_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    let mut diag_tick = tokio::time::interval(Duration::from_secs_f64(cfg.diagnostics_period_s));
+    diag_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+
+    loop {
+        let started = Instant::now();
+        let step: Step = tokio::select! {
+            r = terrain_stream.next() => match r {
+                Some(Ok((msg, _info))) => ctl.on_terrain(now_ns(), &msg),
+                Some(Err(e)) => {
+                    shell.terrain_malformed += 1;
+                    shell.last_rejection = format!("{}: undecodable message: {e}", t.terrain_class);
+                    Step::default()
+                }
+                None => break,
+            },
+            r = wheel_stream.next() => match r {
+                Some(Ok((msg, _info))) => ctl.on_wheel_state(now_ns(), &msg),
+                Some(Err(e)) => {
+                    shell.wheel_state_malformed += 1;
+                    shell.last_rejection = format!("{}: undecodable message: {e}", t.wheel_state);
+                    Step::default()
+                }
+                None => break,
+            },
+            Some((key, outcome)) = sim_rx.recv() => ctl.on_simulated(now_ns(), &key, outcome),
+            _ = pwm_tick.tick() => ctl.tick(now_ns()),
+            _ = diag_tick.tick() => {
+                let d = diagnostics(&ctl, &mut shell, &table, &cfg, &fqn);
+                if let Err(e) = diag_pub.publish(d) {
+                    shell.publish_errors += 1;
+                    tracing::warn!("publishing {}: {e:?}", t.diagnostics);
+                }
+                Step::default()
+            }
+            _ = sigint.recv() => break,
+            _ = sigterm.recv() => break,
+        };
+        let decided = step.reconfig.is_some();
+        handle(
+            &mut node,
+            &mut reconfig_pub,
+            &pwm_pub,
+            step,
+            &mut shell,
+            &simulator,
+            &table,
+            &sim_tx,
+            cfg.simulation_budget_s,
+            &t.wheel_reconfig,
+        );
+        if decided {
+            let us = started.elapsed().as_secs_f64() * 1e6;
+            shell.last_latency_us = us;
+            shell.max_latency_us = shell.max_latency_us.max(us);
+        }
+    }
+    // Shutdown: zero PWM first, give reliable delivery a moment, then leave.
+    let zero = ctl.stop(now_ns());
+    if let Err(e) = pwm_pub.publish(zero) {
+        tracing::warn!("publishing zero PWM on {}: {e:?}", t.pwm_setpoint);
+    }
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    node.stop_spinner();
+    spin_task.abort();
+    tracing::info!("{fqn}: stopped with zero PWM");
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn handle(
+    node: &mut Node,
+    reconfig_pub: &mut LatchedPublisher,
+    pwm_pub: &Publisher<PwmSetpoint>,
+    step: Step,
+    shell: &mut ShellStats,
+    simulator: &Option<Arc<dyn CandidateSimulator + Send>>,
+    table: &Arc<Table>,
+    sim_tx: &mpsc::Sender<(OnDemandKey, SimOutcome)>,
+    budget_s: f64,
+    reconfig_topic: &str,
+) {
+    if let Some(r) = step.rejected {
+        shell.last_rejection = format!("{}: {}", r.topic, r.reason);
+        tracing::debug!("rejected {}: {}", r.topic, r.reason);
+    }
+    if let Some(r) = step.reconfig {
+        tracing::info!(
+            "wheel_reconfig r = {:.3} m source {} ({})",
+            r.radius_m.first().copied().unwrap_or(0.0),
+            r.source,
+            r.reason
+        );
+        if let Err(e) = reconfig_pub.publish(node, r) {
+            shell.publish_errors += 1;
+            tracing::warn!("{reconfig_topic}: {e:#}");
+        }
+    }
+    if let Some(p) = step.pwm {
+        if let Err(e) = pwm_pub.publish(p) {
+            shell.publish_errors += 1;
+            tracing::warn!("publishing pwm_setpoint: {e:?}");
+        }
+    }
+    for req in step.requests {
+        let Request::Simulate { key, soil, terrain } = req;
+        let tx = sim_tx.clone();
+        let Some(sim) = simulator.clone() else {
+            let why = format!("no on-demand model for table model '{}'", table.model);
+            // The channel holds 4; one request is outstanding at a time.
+            let _ = tx.try_send((key, SimOutcome::Failed(why)));
+            continue;
+        };
+        let table = Arc::clone(table);
+        let cancel = Arc::new(AtomicBool::new(false));
+        let flag = Arc::clone(&cancel);
+        tokio::spawn(async move {
+            tokio::time::sleep(Duration::from_secs_f64(budget_s)).await;
+            flag.store(true, Ordering::Relaxed);
+        });
+        tokio::task::spawn_blocking(move || {
+            let stop = || cancel.load(Ordering::Relaxed);
+            let outcome = match OnDemand::decide(
+                sim.as_ref(),
+                &table.grid,
+                &table.candidates,
+                &soil,
+                terrain,
+                &stop,
+            ) {
+                Ok(_) if stop() => SimOutcome::TimedOut,
+                Ok(cell) => SimOutcome::Done(cell),
+                Err(Error::Cancelled(_)) => SimOutcome::TimedOut,
+                Err(e) => SimOutcome::Failed(e.to_string()),
+            };
+            let _ = tx.blocking_send((key, outcome));
+        });
+    }
+}
+
+fn kv(key: &str, value: impl ToString) -> KeyValue {
+    KeyValue {
+        key: key.into(),
+        value: value.to_string(),
+    }
+}
+
+fn source_name(s: u8) -> &'static str {
+    match s {
+        WheelReconfig::TABLE => "TABLE",
+        WheelReconfig::SIMULATED => "SIMULATED",
+        WheelReconfig::FALLBACK => "FALLBACK",
+        _ => "HOLD",
+    }
+}
+
+fn diagnostics(
+    ctl: &Controller,
+    shell: &mut ShellStats,
+    table: &Table,
+    cfg: &NodeConfig,
+    fqn: &str,
+) -> DiagnosticArray {
+    let s = ctl.stats();
+    let now = now_ns();
+    let rejected = s.terrain_rejected
+        + s.wheel_state_rejected
+        + shell.terrain_malformed
+        + shell.wheel_state_malformed;
+    let mut values = vec![
+        kv("terrain_class.accepted", s.terrain_accepted),
+        kv(
+            "terrain_class.rejected",
+            s.terrain_rejected + shell.terrain_malformed,
+        ),
+        kv("terrain_class.malformed", shell.terrain_malformed),
+        kv("terrain_class.low_confidence", s.terrain_low_confidence),
+        kv("wheel_state.accepted", s.wheel_state_accepted),
+        kv(
+            "wheel_state.rejected",
+            s.wheel_state_rejected + shell.wheel_state_malformed,
+        ),
+        kv("wheel_state.malformed", shell.wheel_state_malformed),
+        kv("reconfigurations", s.reconfigurations),
+        kv("simulations.requested", s.simulations_requested),
+        kv("simulations.done", s.simulations_done),
+        kv("simulations.failed", s.simulations_failed),
+        kv("simulations.cached", ctl.cached()),
+        kv("fallbacks", s.fallbacks),
+        kv("publish_errors", shell.publish_errors),
+        kv("table.file", cfg.table_file.display()),
+        kv("table.fingerprint", &table.fingerprint),
+        kv("table.model", &table.model),
+        kv("last_rejection", &shell.last_rejection),
+        kv(
+            "last_decision.latency_us",
+            format!("{:.1}", shell.last_latency_us),
+        ),
+        kv(
+            "max_decision.latency_us",
+            format!("{:.1}", shell.max_latency_us),
+        ),
+    ];
+    let mut level = DiagnosticStatus::OK;
+    let mut message = "running".to_string();
+    if let Some(d) = ctl.last_decision() {
+        values.extend([
+            kv("last_decision.terrain_key", &d.terrain_key),
+            kv("last_decision.source", source_name(d.source)),
+            kv("last_decision.radius_m", format!("{:.4}", d.radius_m)),
+            kv("last_decision.reason", &d.reason),
+            kv(
+                "last_decision.age_s",
+                format!("{:.2}", now.saturating_sub(d.at_ns) as f64 * 1e-9),
+            ),
+        ]);
+        message = format!("{} {}", source_name(d.source), d.terrain_key);
+        if d.source == WheelReconfig::HOLD {
+            level = DiagnosticStatus::WARN;
+            message = d.reason.clone();
+        }
+    }
+    if rejected > shell.rejected_at_last_report {
+        level = level.max(DiagnosticStatus::WARN);
+        message = format!(
+            "{} rejected input message(s) since the last report; last: {}",
+            rejected - shell.rejected_at_last_report,
+            shell.last_rejection
+        );
+    }
+    shell.rejected_at_last_report = rejected;
+    DiagnosticArray {
+        header: Header::at(now, cfg.controller.frame_id.clone()),
+        status: vec![DiagnosticStatus {
+            level,
+            name: format!("{}: controller", cfg.node_name),
+            message,
+            hardware_id: fqn.to_string(),
+            values,
+        }],
+    }
+}
