@@ -1,0 +1,355 @@
+//! Interop with a real ROS 2 middleware: Eclipse Cyclone DDS (Python `cyclonedds`, loopback
+//! only) publishes terrain and wheel state to the `wheel-reconfig node` binary with ROS 2
+//! topic/type naming and checks what comes back against the table and the motor law.
+//! Each test uses its own ROS_DOMAIN_ID and stops by itself; a missing `cyclonedds` fails.
+
+mod common;
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use serde_json::Value;
+use wheel_reconfig::physics::contact::rigid_equilibrium;
+use wheel_reconfig::physics::{Soil, Wheel};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+fn domain(offset: u16) -> u16 {
+    20 + (std::process::id() % 50) as u16 * 4 + offset
+}
+
+fn require_cyclonedds() {
+    let out = Command::new("python3")
+        .args(["-c", "import cyclonedds"])
+        .output()
+        .expect("python3 must be installed");
+    assert!(
+        out.status.success(),
+        "the cyclonedds Python package is required (pip install -r tests/requirements.txt): {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// Kills the child on drop (the tests never leave a node behind).
+struct Proc(Child, PathBuf);
+
+impl Drop for Proc {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+impl Proc {
+    fn log(&self) -> String {
+        std::fs::read_to_string(&self.1).unwrap_or_default()
+    }
+}
+
+fn start_node(dir: &Path, domain: u16, extra: &[&str]) -> Proc {
+    let table = dir.join("table.yaml");
+    common::table().save(&table).unwrap();
+    let log = dir.join("node.log");
+    let mut args: Vec<String> = vec![
+        "node".into(),
+        "--ros-args".into(),
+        "-p".into(),
+        format!("table_file:={}", table.display()),
+        "-p".into(),
+        "dwell_time_s:=0.3".into(),
+        "-p".into(),
+        "pi.enabled:=false".into(),
+        "-p".into(),
+        "terrain_timeout_s:=60.0".into(),
+        "-p".into(),
+        "wheel_state_timeout_s:=60.0".into(),
+    ];
+    args.extend(extra.iter().map(|s| s.to_string()));
+    let child = Command::new(env!("CARGO_BIN_EXE_wheel-reconfig"))
+        .args(&args)
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .env("RUST_LOG", "info")
+        .stdout(Stdio::null())
+        .stderr(std::fs::File::create(&log).unwrap())
+        .spawn()
+        .unwrap();
+    Proc(child, log)
+}
+
+/// Runs the peer; `on_line` sees each stdout line (e.g. `TERM`); returns the final JSON.
+fn run_peer(
+    mode: &str,
+    domain: u16,
+    ns: &str,
+    env: &[(&str, &str)],
+    timeout: Duration,
+    mut on_line: impl FnMut(&str),
+) -> Value {
+    let mut child = Command::new("python3")
+        .arg(Path::new(ROOT).join("tests/py/cyclone_peer.py"))
+        .args([mode, &domain.to_string(), ns])
+        .envs(env.iter().copied())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .unwrap();
+    let stdout = child.stdout.take().unwrap();
+    let (tx, rx) = mpsc::channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines() {
+            if tx.send(line.unwrap_or_default()).is_err() {
+                break;
+            }
+        }
+    });
+    let end = Instant::now() + timeout;
+    let mut result = None;
+    while Instant::now() < end {
+        match rx.recv_timeout(Duration::from_millis(200)) {
+            Ok(line) if line.starts_with('{') => {
+                result = Some(serde_json::from_str(&line).unwrap());
+                break;
+            }
+            Ok(line) => on_line(&line),
+            Err(mpsc::RecvTimeoutError::Timeout) => {}
+            Err(mpsc::RecvTimeoutError::Disconnected) => break,
+        }
+    }
+    let _ = child.kill();
+    let _ = child.wait();
+    result.unwrap_or_else(|| panic!("peer '{mode}' gave no result within {timeout:?}"))
+}
+
+fn sigterm(p: &Proc) {
+    let ok = Command::new("kill")
+        .args(["-TERM", &p.0.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(ok.success());
+}
+
+fn wait_exit(p: &mut Proc, timeout: Duration) -> Option<std::process::ExitStatus> {
+    let end = Instant::now() + timeout;
+    while Instant::now() < end {
+        if let Ok(Some(s)) = p.0.try_wait() {
+            return Some(s);
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    None
+}
+
+/// Thesis motor law (4.27) solved for duty, independently of `Motor::duty_for`.
+fn thesis_duty(tau: f64, omega: f64) -> f64 {
+    let (ts, wn) = (30.0, 50.0 * std::f64::consts::PI / 30.0);
+    100.0 * ts * omega / (wn * (ts - tau))
+}
+
+#[test]
+fn cyclone_peer_drives_the_node_and_gets_table_values() {
+    require_cyclonedds();
+    let dir = tempfile::tempdir().unwrap();
+    let d = domain(0);
+    let mut node = start_node(dir.path(), d, &["-r", "__ns:=/rover"]);
+    let mut termed = false;
+    let out = run_peer("interop", d, "/rover", &[], Duration::from_secs(60), |l| {
+        if l == "TERM" {
+            sigterm(&node);
+            termed = true;
+        }
+    });
+    let log = node.log();
+    assert!(
+        out["ok_flat"].as_bool().unwrap(),
+        "no flat decision: {out}\n{log}"
+    );
+    assert!(
+        out["ok_slope"].as_bool().unwrap(),
+        "no slope decision: {out}\n{log}"
+    );
+    let recs = out["reconfigs"].as_array().unwrap();
+    let flat = recs
+        .iter()
+        .find(|r| r["terrain_key"] == "dry_sand/flat")
+        .unwrap();
+    let slope = recs
+        .iter()
+        .find(|r| r["terrain_key"] == "dry_sand/slope:20")
+        .unwrap();
+    let all = |r: &Value, f: &str, want: f64| {
+        let v = r[f].as_array().unwrap();
+        assert_eq!(v.len(), 6);
+        assert!(
+            v.iter().all(|x| (x.as_f64().unwrap() - want).abs() < 1e-12),
+            "{f}: {v:?}"
+        );
+    };
+    // Table: flat → candidate 0 (0.13 m), 20° → candidate 2 (0.17 m), b = 0.35 − r.
+    all(flat, "radius_m", 0.13);
+    all(slope, "radius_m", 0.17);
+    all(slope, "width_m", 0.18);
+    assert_eq!(slope["source"], 0, "TABLE");
+    assert!((slope["expected_slip"].as_f64().unwrap() - 0.30).abs() < 1e-12);
+    assert!((slope["expected_power_w"].as_f64().unwrap() - 20.0).abs() < 1e-12);
+    assert!((slope["expected_egp_pa"].as_f64().unwrap() - 2000.0).abs() < 1e-12);
+    let names: Vec<&str> = slope["name"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect();
+    assert_eq!(names, wheel_reconfig::msgs::DEFAULT_WHEEL_NAMES);
+    // PWM: feed-forward for v = 0.1 m/s at r = 0.17, s = 0.30, load 100 N·cos 20°.
+    let soil = Soil::builtin("dry_sand").unwrap();
+    let tau = rigid_equilibrium(
+        &soil,
+        &Wheel::new(0.17, 0.18).unwrap(),
+        100.0 * 20f64.to_radians().cos(),
+        0.30,
+    )
+    .unwrap()
+    .forces
+    .torque_nm;
+    let want = thesis_duty(tau, 0.1 / (0.17 * 0.7));
+    let pwm = out["pwm_after"].as_array().unwrap();
+    assert_eq!(pwm.len(), 6, "{out}");
+    for x in pwm {
+        assert!(
+            (x.as_f64().unwrap() - want).abs() < 1e-9,
+            "duty {x} vs {want}"
+        );
+    }
+    assert!(termed);
+    assert!(
+        out["zero_pwm_on_term"].as_bool().unwrap(),
+        "no zero PWM after SIGTERM:\n{log}"
+    );
+    let status = wait_exit(&mut node, Duration::from_secs(10)).expect("node exits after SIGTERM");
+    assert!(status.success(), "{status:?}\n{}", node.log());
+}
+
+#[test]
+fn late_joining_reader_gets_only_the_last_command() {
+    require_cyclonedds();
+    let dir = tempfile::tempdir().unwrap();
+    let d = domain(1);
+    let node = start_node(dir.path(), d, &[]);
+    let out = run_peer("latejoin", d, "", &[], Duration::from_secs(90), |_| {});
+    let ok: Vec<bool> = out["ok"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b.as_bool().unwrap())
+        .collect();
+    assert_eq!(ok, [true, true, true], "{out}\n{}", node.log());
+    let late: Vec<&str> = out["late"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|k| k.as_str().unwrap())
+        .collect();
+    assert_eq!(late, ["dry_sand/slope:20"], "late joiner: {out}");
+}
+
+#[test]
+fn bad_input_is_rejected_counted_and_good_input_still_works() {
+    require_cyclonedds();
+    let dir = tempfile::tempdir().unwrap();
+    let d = domain(2);
+    let node = start_node(dir.path(), d, &["-p", "diagnostics_period_s:=0.5"]);
+    let out = run_peer("badinput", d, "", &[], Duration::from_secs(60), |_| {});
+    let log = node.log();
+    assert!(out["ok_first"].as_bool().unwrap(), "{out}\n{log}");
+    assert!(
+        out["ok_after"].as_bool().unwrap(),
+        "good input after bad: {out}\n{log}"
+    );
+    let diag = &out["diagnostics"];
+    let n = |k: &str| diag[k].as_str().unwrap_or("missing").to_string();
+    // 5 invalid terrain messages (NaN, negative obstacle, unknown label, confidence 1.5,
+    // negative cohesion) + 3 malformed CDR; 3 invalid wheel states.
+    assert_eq!(n("terrain_class.malformed"), "3", "{diag}");
+    assert_eq!(n("terrain_class.rejected"), "8", "{diag}");
+    assert_eq!(n("wheel_state.rejected"), "3", "{diag}");
+    assert_eq!(
+        n("last_decision.terrain_key"),
+        "dry_sand/slope:10",
+        "{diag}"
+    );
+    assert!(n("table.file").ends_with("table.yaml"));
+}
+
+/// End-to-end latency terrain_class → wheel_reconfig over loopback DDS (run with
+/// `--ignored --nocapture`; prints p50/p99, asserts nothing about time).
+#[test]
+#[ignore]
+fn latency_terrain_to_reconfig() {
+    require_cyclonedds();
+    for latch in ["true", "false"] {
+        let dir = tempfile::tempdir().unwrap();
+        let d = domain(3);
+        let _node = start_node(
+            dir.path(),
+            d,
+            &[
+                "-p",
+                "dwell_time_s:=0.0",
+                "-p",
+                &format!("latch_single_sample:={latch}"),
+            ],
+        );
+        let out = run_peer(
+            "latency",
+            d,
+            "",
+            &[("LATENCY_SAMPLES", "300")],
+            Duration::from_secs(120),
+            |_| {},
+        );
+        println!("latch_single_sample={latch}: {out}");
+    }
+}
+
+fn rss_kb(pid: u32) -> u64 {
+    let s = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    s.lines()
+        .find(|l| l.starts_with("VmRSS:"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0)
+}
+
+/// Node resident memory under 100 Hz input (LOAD_SECONDS, default 180; `--ignored`).
+#[test]
+#[ignore]
+fn memory_under_100_hz_input() {
+    require_cyclonedds();
+    let dir = tempfile::tempdir().unwrap();
+    let d = domain(3);
+    let node = start_node(dir.path(), d, &[]);
+    let secs = std::env::var("LOAD_SECONDS").unwrap_or_else(|_| "180".into());
+    let pid = node.0.id();
+    let start = std::sync::Arc::new(std::sync::Mutex::new(0u64));
+    let s2 = start.clone();
+    let out = run_peer(
+        "load",
+        d,
+        "",
+        &[("LOAD_SECONDS", &secs)],
+        Duration::from_secs(secs.parse::<u64>().unwrap() + 60),
+        move |l| {
+            if l == "LOADING" {
+                *s2.lock().unwrap() = rss_kb(pid);
+            }
+        },
+    );
+    let end = rss_kb(pid);
+    println!(
+        "RSS start {} kB, end {} kB; {out}",
+        start.lock().unwrap(),
+        end
+    );
+}
