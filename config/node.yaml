@@ -49,7 +49,11 @@ wheel_reconfig:
 
     # Middleware
     diagnostics_period_s: 1.0      # /diagnostics period
-    latch_single_sample: true      # replace the wheel_reconfig writer per command so late joiners get only the last one
+    latch_single_sample: true      # late joiners of wheel_reconfig get only the last command (RustDDS keeps
+                                   # a transient-local writer's whole history; see SPEC 9): replace the writer
+    latch_swap_delay_s: 0.2        # 0: a new writer before each command (no duplicates, ~20 ms slower delivery);
+                                   # > 0: publish at once, swap to a fresh writer this long after (live readers
+                                   # get the newest command once more; late joiners in that window see history)
     qos:
       terrain_class: reliable      # reliable (ROS default, keep-last depth) or sensor_data (best effort, depth 5)
       wheel_state: reliable

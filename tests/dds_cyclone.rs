@@ -18,7 +18,7 @@ use wheel_reconfig::physics::{Soil, Wheel};
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 fn domain(offset: u16) -> u16 {
-    20 + (std::process::id() % 50) as u16 * 4 + offset
+    20 + (std::process::id() % 40) as u16 * 5 + offset
 }
 
 fn require_cyclonedds() {
@@ -233,10 +233,23 @@ fn cyclone_peer_drives_the_node_and_gets_table_values() {
 
 #[test]
 fn late_joining_reader_gets_only_the_last_command() {
+    late_joiner(1, "0.2");
+}
+
+#[test]
+fn late_joining_reader_gets_only_the_last_command_with_a_writer_per_command() {
+    late_joiner(4, "0.0");
+}
+
+fn late_joiner(offset: u16, swap: &str) {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(1);
-    let node = start_node(dir.path(), d, &[]);
+    let d = domain(offset);
+    let node = start_node(
+        dir.path(),
+        d,
+        &["-p", &format!("latch_swap_delay_s:={swap}")],
+    );
     let out = run_peer("latejoin", d, "", &[], Duration::from_secs(90), |_| {});
     let ok: Vec<bool> = out["ok"]
         .as_array()
@@ -288,7 +301,7 @@ fn bad_input_is_rejected_counted_and_good_input_still_works() {
 #[ignore]
 fn latency_terrain_to_reconfig() {
     require_cyclonedds();
-    for latch in ["true", "false"] {
+    for (latch, swap) in [("true", "0.2"), ("true", "0.0"), ("false", "0.0")] {
         let dir = tempfile::tempdir().unwrap();
         let d = domain(3);
         let _node = start_node(
@@ -299,6 +312,8 @@ fn latency_terrain_to_reconfig() {
                 "dwell_time_s:=0.0",
                 "-p",
                 &format!("latch_single_sample:={latch}"),
+                "-p",
+                &format!("latch_swap_delay_s:={swap}"),
             ],
         );
         let out = run_peer(
@@ -309,7 +324,7 @@ fn latency_terrain_to_reconfig() {
             Duration::from_secs(120),
             |_| {},
         );
-        println!("latch_single_sample={latch}: {out}");
+        println!("latch_single_sample={latch} latch_swap_delay_s={swap}: {out}");
     }
 }
 

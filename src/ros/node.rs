@@ -61,22 +61,38 @@ fn topic<M: RosMessage>(
         .map_err(|e| anyhow!("cannot create topic {name}: {e:?}"))
 }
 
-/// `wheel_reconfig` publisher; with `single_sample` it is replaced before each publish so
-/// that its history holds only the newest command (SPEC §9 late-joiner trap).
+/// `wheel_reconfig` publisher. RustDDS keeps a transient-local writer's whole history until
+/// readers acknowledge it, so a late joiner would get every past command (SPEC §9). With
+/// `single_sample`, the writer is replaced by a fresh one holding only the newest command:
+/// either before each publish (`swap_delay` zero: no duplicates, but live readers wait for
+/// the new writer's discovery), or `swap_delay` after a publish on the current writer (fast
+/// path; live readers then get the newest command once more from the new writer).
 struct LatchedPublisher {
     topic: rustdds::Topic,
     publisher: Option<Publisher<WheelReconfig>>,
     single_sample: bool,
+    swap_delay: Duration,
+    last: Option<WheelReconfig>,
+    swap_at: Option<Instant>,
 }
 
 impl LatchedPublisher {
+    fn fresh(&self, node: &mut Node) -> anyhow::Result<Publisher<WheelReconfig>> {
+        node.create_publisher(&self.topic, Some(qos::latched()))
+            .map_err(|e| anyhow!("wheel_reconfig publisher: {e:?}"))
+    }
+
     fn publish(&mut self, node: &mut Node, msg: WheelReconfig) -> anyhow::Result<()> {
-        if self.single_sample || self.publisher.is_none() {
+        if self.single_sample && self.swap_delay.is_zero() {
+            let p = self.fresh(node)?;
             self.publisher = None;
-            self.publisher = Some(
-                node.create_publisher(&self.topic, Some(qos::latched()))
-                    .map_err(|e| anyhow!("wheel_reconfig publisher: {e:?}"))?,
-            );
+            self.publisher = Some(p);
+        } else if self.publisher.is_none() {
+            self.publisher = Some(self.fresh(node)?);
+        }
+        if self.single_sample && !self.swap_delay.is_zero() {
+            self.last = Some(msg.clone());
+            self.swap_at = Some(Instant::now() + self.swap_delay);
         }
         match &self.publisher {
             Some(p) => p
@@ -84,6 +100,22 @@ impl LatchedPublisher {
                 .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}")),
             None => Ok(()),
         }
+    }
+
+    /// Swaps to a fresh writer holding only the newest command, when due.
+    fn maintain(&mut self, node: &mut Node) -> anyhow::Result<()> {
+        if self.swap_at.is_none_or(|t| Instant::now() < t) {
+            return Ok(());
+        }
+        self.swap_at = None;
+        let Some(last) = self.last.take() else {
+            return Ok(());
+        };
+        let p = self.fresh(node)?;
+        p.publish(last)
+            .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}"))?;
+        self.publisher = Some(p);
+        Ok(())
     }
 }
 
@@ -142,6 +174,9 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         topic: reconfig_topic,
         publisher: None,
         single_sample: cfg.latch_single_sample,
+        swap_delay: Duration::from_secs_f64(cfg.latch_swap_delay_s),
+        last: None,
+        swap_at: None,
     };
     let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
     let spin_task = tokio::spawn(async move {
@@ -197,7 +232,13 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
                 None => break,
             },
             Some((key, outcome)) = sim_rx.recv() => ctl.on_simulated(now_ns(), &key, outcome),
-            _ = pwm_tick.tick() => ctl.tick(now_ns()),
+            _ = pwm_tick.tick() => {
+                if let Err(e) = reconfig_pub.maintain(&mut node) {
+                    shell.publish_errors += 1;
+                    tracing::warn!("{}: {e:#}", t.wheel_reconfig);
+                }
+                ctl.tick(now_ns())
+            }
             _ = diag_tick.tick() => {
                 let d = diagnostics(&ctl, &mut shell, &table, &cfg, &fqn);
                 if let Err(e) = diag_pub.publish(d) {

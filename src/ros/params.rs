@@ -54,6 +54,8 @@ pub struct NodeConfig {
     /// Replace the `wheel_reconfig` writer before each publish so that a late joiner gets
     /// only the last sample (works around SPEC §9's transient-local history).
     pub latch_single_sample: bool,
+    /// 0: new writer before each publish; > 0: publish, then swap writers after this, s.
+    pub latch_swap_delay_s: f64,
     pub topics: Topics,
 }
 
@@ -303,6 +305,7 @@ pub fn load(extra_files: &[PathBuf], args: &RosArgs, domain: Option<&str>) -> Re
         pwm_qos: InputQos::Reliable,
         qos_depth: 10,
         latch_single_sample: true,
+        latch_swap_delay_s: 0.2,
         topics: Topics {
             terrain_class: String::new(),
             wheel_state: String::new(),
@@ -544,6 +547,13 @@ fn set(cfg: &mut NodeConfig, name: &str, v: &Value, at: &str) -> Result<()> {
         }
         "diagnostics_period_s" => cfg.diagnostics_period_s = positive_of(name, at, v)?,
         "latch_single_sample" => cfg.latch_single_sample = bool_of(name, at, v)?,
+        "latch_swap_delay_s" => {
+            let x = f64_of(name, at, v)?;
+            if !(0.0..=60.0).contains(&x) {
+                return Err(bad(name, at, v, "a number from 0 to 60 (seconds)"));
+            }
+            cfg.latch_swap_delay_s = x;
+        }
         "qos.terrain_class" => cfg.terrain_qos = qos_of(name, at, v)?,
         "qos.wheel_state" => cfg.wheel_state_qos = qos_of(name, at, v)?,
         "qos.pwm_setpoint" => cfg.pwm_qos = qos_of(name, at, v)?,

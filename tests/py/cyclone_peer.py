@@ -245,7 +245,7 @@ def interop(p):
 def latejoin(p, domain):
     ok = [p.drive_until("dry_sand/flat"), p.drive_until("dry_sand/slope:10", slope=10.0),
           p.drive_until("dry_sand/slope:20", slope=20.0)]
-    time.sleep(0.5)
+    time.sleep(1.0)
     late_dp = DomainParticipant(domain)
     r = DataReader(late_dp, Topic(late_dp, p.name("wheel_reconfig"), WheelReconfig), qos=LATCHED)
     late = []
