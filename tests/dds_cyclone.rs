@@ -18,7 +18,7 @@ use wheel_reconfig::physics::{Soil, Wheel};
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 fn domain(offset: u16) -> u16 {
-    20 + (std::process::id() % 40) as u16 * 5 + offset
+    20 + (std::process::id() % 35) as u16 * 6 + offset
 }
 
 fn require_cyclonedds() {
@@ -233,24 +233,48 @@ fn cyclone_peer_drives_the_node_and_gets_table_values() {
 
 #[test]
 fn late_joining_reader_gets_only_the_last_command() {
-    late_joiner(1, "0.2");
+    late_joiner(1, "0.2", true);
 }
 
 #[test]
 fn late_joining_reader_gets_only_the_last_command_with_a_writer_per_command() {
-    late_joiner(4, "0.0");
+    late_joiner(4, "0.0", true);
 }
 
-fn late_joiner(offset: u16, swap: &str) {
+/// SPEC §9's trap: with no reader while commands go out, RustDDS keeps them all.
+#[test]
+fn late_joining_reader_gets_only_the_last_command_when_nobody_listened() {
+    late_joiner(3, "0.2", false);
+}
+
+/// Three commands, then a new Cyclone participant with a transient-local reader.
+/// `LATCH_SINGLE_SAMPLE=false` in the environment turns the node's fix off (to see the trap).
+fn late_joiner(offset: u16, swap: &str, live: bool) {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
     let d = domain(offset);
+    let latch = std::env::var("LATCH_SINGLE_SAMPLE").unwrap_or_else(|_| "true".into());
     let node = start_node(
         dir.path(),
         d,
-        &["-p", &format!("latch_swap_delay_s:={swap}")],
+        &[
+            "-p",
+            &format!("latch_swap_delay_s:={swap}"),
+            "-p",
+            "diagnostics_period_s:=0.2",
+            "-p",
+            &format!("latch_single_sample:={latch}"),
+        ],
     );
-    let out = run_peer("latejoin", d, "", &[], Duration::from_secs(90), |_| {});
+    let live_env = if live { "1" } else { "0" };
+    let out = run_peer(
+        "latejoin",
+        d,
+        "",
+        &[("LIVE_READER", live_env)],
+        Duration::from_secs(90),
+        |_| {},
+    );
     let ok: Vec<bool> = out["ok"]
         .as_array()
         .unwrap()

@@ -150,12 +150,13 @@ def log(*a):
 
 
 class Peer:
-    def __init__(self, domain, ns):
+    def __init__(self, domain, ns, live_reader=True):
         self.ns = ns.rstrip("/")
         self.dp = DomainParticipant(domain)
         self.terrain_w = self.writer("terrain_class", TerrainClass)
         self.wheel_w = self.writer("wheel_state", WheelState)
-        self.reconfig_r = self.reader("wheel_reconfig", WheelReconfig, LATCHED)
+        # Without a live wheel_reconfig reader, decisions are seen on /diagnostics only.
+        self.reconfig_r = self.reader("wheel_reconfig", WheelReconfig, LATCHED) if live_reader else None
         self.pwm_r = self.reader("pwm_setpoint", PwmSetpoint, RELIABLE)
         self.diag_r = DataReader(self.dp, Topic(self.dp, "rt/diagnostics", DiagnosticArray), qos=RELIABLE)
         self.reconfigs = []
@@ -172,7 +173,7 @@ class Peer:
         return DataReader(self.dp, Topic(self.dp, self.name(topic), ty), qos=qos)
 
     def poll(self):
-        for s in self.reconfig_r.take(N=100):
+        for s in self.reconfig_r.take(N=100) if self.reconfig_r else []:
             if isinstance(s, WheelReconfig):
                 self.reconfigs.append(reconfig_dict(s))
         for s in self.pwm_r.take(N=100):
@@ -206,6 +207,9 @@ class Peer:
             while time.time() - t0 < period:
                 self.poll()
                 if any(r["terrain_key"] == key for r in self.reconfigs):
+                    return True
+                if self.reconfig_r is None and self.diags and \
+                        self.diags[-1].get("last_decision.terrain_key") == key:
                     return True
                 time.sleep(0.005)
         log(f"timed out waiting for {key}; got {[r['terrain_key'] for r in self.reconfigs]}")
@@ -247,7 +251,11 @@ def latejoin(p, domain):
           p.drive_until("dry_sand/slope:20", slope=20.0)]
     time.sleep(1.0)
     late_dp = DomainParticipant(domain)
-    r = DataReader(late_dp, Topic(late_dp, p.name("wheel_reconfig"), WheelReconfig), qos=LATCHED)
+    # Depth 10 on the reader, so that whatever the writer sends is seen (a depth-1 reader
+    # would hide extra samples by keeping only the newest).
+    deep = Qos(Policy.Reliability.Reliable(duration(seconds=1)), Policy.Durability.TransientLocal,
+               Policy.History.KeepLast(10), XCDR1)
+    r = DataReader(late_dp, Topic(late_dp, p.name("wheel_reconfig"), WheelReconfig), qos=deep)
     late = []
     end = time.time() + 4.0
     while time.time() < end:
@@ -349,7 +357,7 @@ def load(p, seconds, rate):
 def main():
     mode, domain = sys.argv[1], int(sys.argv[2])
     ns = sys.argv[3] if len(sys.argv) > 3 else ""
-    p = Peer(domain, ns)
+    p = Peer(domain, ns, live_reader=os.environ.get("LIVE_READER", "1") == "1")
     if mode == "interop":
         out = interop(p)
     elif mode == "latejoin":
