@@ -43,7 +43,7 @@ fn describe(cfg: &NodeConfig) -> serde_json::Value {
         "node": cfg.node_name,
         "namespace": cfg.namespace,
         "domain_id": cfg.domain_id,
-        "ros_distro": if cfg!(feature = "humble") { "humble" } else { "jazzy" },
+        "ros_distro": ros2_client::COMPILED_ROS_DISTRO.as_str(),
         "topics": {
             "terrain_class": cfg.topics.terrain_class,
             "wheel_state": cfg.topics.wheel_state,

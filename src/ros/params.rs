@@ -494,6 +494,16 @@ fn positive_of(name: &str, at: &str, v: &Value) -> Result<f64> {
     }
 }
 
+/// A positive duration of at most an hour (tokio timers take it as `Duration`).
+fn seconds_of(name: &str, at: &str, v: &Value) -> Result<f64> {
+    let x = positive_of(name, at, v)?;
+    if x <= 3600.0 {
+        Ok(x)
+    } else {
+        Err(bad(name, at, v, "at most 3600 (seconds)"))
+    }
+}
+
 fn qos_of(name: &str, at: &str, v: &Value) -> Result<InputQos> {
     match v.as_str() {
         Some("reliable") => Ok(InputQos::Reliable),
@@ -536,7 +546,7 @@ fn set(cfg: &mut NodeConfig, name: &str, v: &Value, at: &str) -> Result<()> {
         "radius_tolerance_m" => c.radius_tolerance_m = positive_of(name, at, v)?,
         "retry_s" => c.retry_s = positive_of(name, at, v)?,
         "on_demand" => c.on_demand = bool_of(name, at, v)?,
-        "simulation_budget_s" => cfg.simulation_budget_s = positive_of(name, at, v)?,
+        "simulation_budget_s" => cfg.simulation_budget_s = seconds_of(name, at, v)?,
         "cache_size" => c.cache_size = usize_of(name, at, v)?,
         "pwm_rate_hz" => {
             let x = positive_of(name, at, v)?;
@@ -545,7 +555,7 @@ fn set(cfg: &mut NodeConfig, name: &str, v: &Value, at: &str) -> Result<()> {
             }
             cfg.pwm_rate_hz = x;
         }
-        "diagnostics_period_s" => cfg.diagnostics_period_s = positive_of(name, at, v)?,
+        "diagnostics_period_s" => cfg.diagnostics_period_s = seconds_of(name, at, v)?,
         "latch_single_sample" => cfg.latch_single_sample = bool_of(name, at, v)?,
         "latch_swap_delay_s" => {
             let x = f64_of(name, at, v)?;
