@@ -18,7 +18,7 @@ use wheel_reconfig::physics::{Soil, Wheel};
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 fn domain(offset: u16) -> u16 {
-    20 + (std::process::id() % 35) as u16 * 6 + offset
+    20 + (std::process::id() % 25) as u16 * 8 + offset
 }
 
 fn require_cyclonedds() {
@@ -327,7 +327,7 @@ fn latency_terrain_to_reconfig() {
     require_cyclonedds();
     for (latch, swap) in [("true", "0.2"), ("true", "0.0"), ("false", "0.0")] {
         let dir = tempfile::tempdir().unwrap();
-        let d = domain(3);
+        let d = domain(7);
         let _node = start_node(
             dir.path(),
             d,
@@ -367,7 +367,7 @@ fn rss_kb(pid: u32) -> u64 {
 fn memory_under_100_hz_input() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(3);
+    let d = domain(7);
     let node = start_node(dir.path(), d, &[]);
     let secs = std::env::var("LOAD_SECONDS").unwrap_or_else(|_| "180".into());
     let pid = node.0.id();
@@ -391,4 +391,101 @@ fn memory_under_100_hz_input() {
         start.lock().unwrap(),
         end
     );
+}
+
+/// A table miss over DDS: HOLD while simulating off the executor, then SIMULATED with the
+/// winner the library's on-demand decision gives; with a budget too small, FALLBACK.
+#[test]
+fn unknown_soil_is_simulated_on_demand_or_falls_back() {
+    use wheel_reconfig::table::{OnDemand, SteadyStateSimulator, Table, TerrainKind};
+    require_cyclonedds();
+    let shipped = Path::new(ROOT).join("config/lookup_table.yaml");
+    let table = Table::load(&shipped, None).unwrap();
+    assert_eq!(table.model, "steady");
+    let est = Soil {
+        name: "estimated:unknown".into(),
+        n: 0.9,
+        kc: 5000.0,
+        kphi: 3.0e6,
+        cohesion_pa: 2500.0,
+        friction_angle_deg: 35.0,
+        shear_modulus_m: 0.015,
+        unit_weight_n_m3: 15000.0,
+        a0: 0.4,
+        a1: 0.1,
+        lambda: 1.0,
+        kpc: None,
+        kpgamma: None,
+        source: String::new(),
+    };
+    assert!(
+        table.match_soil(&est).is_none(),
+        "the estimate must be a miss"
+    );
+    let terrain = TerrainKind::Slope { slope_deg: 7.0 };
+    let cell = OnDemand::decide(
+        &SteadyStateSimulator::default(),
+        &table.grid,
+        &table.candidates,
+        &est,
+        terrain,
+        &|| false,
+    )
+    .unwrap();
+    let want_r = table.candidates[cell.winner.unwrap()].radius_m;
+    for (offset, budget, want_source) in [(5u16, "30.0", 1u64), (6, "0.000001", 2)] {
+        let dir = tempfile::tempdir().unwrap();
+        let d = domain(offset);
+        let sh = shipped.to_str().unwrap().to_string();
+        let node = start_node(
+            dir.path(),
+            d,
+            &[
+                "-p",
+                &format!("simulation_budget_s:={budget}"),
+                "-p",
+                &format!("table_file:={sh}"),
+            ],
+        );
+        let out = run_peer("ondemand", d, "", &[], Duration::from_secs(90), |_| {});
+        let recs = out["reconfigs"].as_array().unwrap();
+        let hold = recs.iter().find(|r| r["source"] == 3).expect("HOLD first");
+        assert!(
+            hold["reason"].as_str().unwrap().contains("simulating"),
+            "{hold}"
+        );
+        // The decision as /diagnostics reports it (a decision that keeps the wheel size is
+        // recorded there but not re-sent on wheel_reconfig).
+        let diag = &out["diagnostics"];
+        let source = diag["last_decision.source"].as_str().unwrap_or("missing");
+        let reason = diag["last_decision.reason"].as_str().unwrap_or("");
+        let radius: f64 = diag["last_decision.radius_m"]
+            .as_str()
+            .unwrap_or("nan")
+            .parse()
+            .unwrap();
+        assert_eq!(
+            source,
+            ["", "SIMULATED", "FALLBACK"][want_source as usize],
+            "{out}\n{}",
+            node.log()
+        );
+        if let Some(r) = recs.iter().find(|r| {
+            r["source"] == want_source && !r["reason"].as_str().unwrap().starts_with("re-sent")
+        }) {
+            assert_eq!(r["reason"].as_str().unwrap(), reason);
+        }
+        if want_source == 1 {
+            assert_eq!(
+                diag["last_decision.terrain_key"],
+                "estimated:unknown/slope:7"
+            );
+            assert!((radius - want_r).abs() < 1e-4, "{radius} vs {want_r}");
+        } else {
+            assert!(
+                reason.contains("fallback") && reason.contains("time budget"),
+                "{reason}"
+            );
+        }
+    }
 }

@@ -131,7 +131,8 @@ pub struct Controller {
     p: ControllerParams,
     table: Arc<Table>,
     cache: OnDemand,
-    failed: VecDeque<OnDemandKey>,
+    /// Keys whose simulation failed, with why (bounded).
+    failed: VecDeque<(OnDemandKey, String)>,
     pending: Option<OnDemandKey>,
     current: Option<Target>,
     proposal: Option<Proposal>,
@@ -561,13 +562,17 @@ impl Controller {
                 return self.target_from(&cell, w, None, WheelReconfig::SIMULATED, soil, reason);
             }
         }
-        let failed = self.failed.contains(&key);
+        let failed = self
+            .failed
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, why)| why.clone());
         if let Miss::NoViableCandidate(k) = &miss {
             let reason = format!("{k}: every candidate gets stuck in the table; holding");
             self.note_hold(now_ns, reason, step);
             return None;
         }
-        if self.p.on_demand && !failed {
+        if self.p.on_demand && failed.is_none() {
             if self.pending.is_none() {
                 self.pending = Some(key.clone());
                 self.stats.simulations_requested += 1;
@@ -581,10 +586,9 @@ impl Controller {
             self.note_hold(now_ns, reason, step);
             return None;
         }
-        let why = if failed {
-            "on-demand simulation failed or ran out of time"
-        } else {
-            "on-demand simulation disabled"
+        let why = match failed {
+            Some(w) => format!("on-demand simulation: {w}"),
+            None => "on-demand simulation disabled".to_string(),
         };
         self.fallback(msg, soil, &format!("{miss}; {why}"))
     }
@@ -698,9 +702,19 @@ impl Controller {
             .unwrap_or(true);
         if changed {
             self.command(now_ns, target, step);
-        } else if let Some(cur) = self.current.as_mut() {
+        } else if let Some(cur) = self.current.as_ref() {
+            // Same wheel size: no new command, but the decision (and its reason) is recorded
+            // for /diagnostics and the expectations follow the new cell.
             if cur.terrain_key != target.terrain_key || cur.source != target.source {
-                *cur = target;
+                let reason = format!("{} (same wheel size, not re-sent)", target.reason);
+                self.record(
+                    now_ns,
+                    &target.terrain_key,
+                    target.source,
+                    target.candidate.radius_m,
+                    &reason,
+                );
+                self.current = Some(target);
             }
         }
     }
@@ -744,8 +758,8 @@ impl Controller {
             .map(|(w, n)| (n.clone(), w.map(|m| m.radius_m).unwrap_or(0.0)));
         if let Some((name, r)) = off {
             let reason = format!(
-                "re-sent: {name} idle at r = {r:.4} m, target {:.4} m",
-                cur.candidate.radius_m
+                "re-sent: {name} idle at r = {r:.4} m, target {:.4} m; {}",
+                cur.candidate.radius_m, cur.reason
             );
             self.last_command_ns = now_ns;
             step.reconfig = Some(self.reconfig_message(now_ns, cur, &reason));
@@ -843,9 +857,9 @@ impl Controller {
         });
     }
 
-    fn remember_failure(&mut self, key: OnDemandKey, _why: String) {
-        if !self.failed.contains(&key) {
-            self.failed.push_back(key);
+    fn remember_failure(&mut self, key: OnDemandKey, why: String) {
+        if !self.failed.iter().any(|(k, _)| *k == key) {
+            self.failed.push_back((key, why));
         }
         while self.failed.len() > FAILED_KEYS {
             self.failed.pop_front();

@@ -354,6 +354,24 @@ def load(p, seconds, rate):
     return {"sent": n, "seconds": seconds, "diagnostics": p.diags[-1] if p.diags else {}}
 
 
+def ondemand(p):
+    """An unknown soil (estimated parameters far from every table soil) on a 7 degree slope,
+    until a SIMULATED (1) or FALLBACK (2) command arrives."""
+    sp = SoilParameters(n=0.9, kc=5000.0, kphi=3.0e6, cohesion_pa=2500.0, friction_angle_deg=35.0,
+                        shear_modulus_m=0.015, unit_weight_n_m3=15000.0)
+    p.drive_until("dry_sand/flat", timeout=20.0)
+    end = time.time() + 30.0
+    while time.time() < end:
+        p.wheel_state()
+        p.terrain("", 7.0, has_soil_parameters=True, soil_parameters=sp)
+        p.poll()
+        if any(r["source"] in (1, 2) for r in p.reconfigs) or \
+                (p.diags and p.diags[-1].get("last_decision.source") in ("SIMULATED", "FALLBACK")):
+            break
+        time.sleep(0.1)
+    return {"reconfigs": p.reconfigs, "diagnostics": p.diags[-1] if p.diags else {}}
+
+
 def main():
     mode, domain = sys.argv[1], int(sys.argv[2])
     ns = sys.argv[3] if len(sys.argv) > 3 else ""
@@ -366,6 +384,8 @@ def main():
         out = badinput(p, domain)
     elif mode == "latency":
         out = latency(p, int(os.environ.get("LATENCY_SAMPLES", "200")))
+    elif mode == "ondemand":
+        out = ondemand(p)
     elif mode == "load":
         out = load(p, float(os.environ.get("LOAD_SECONDS", "180")), 100.0)
     else:
