@@ -211,10 +211,14 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
     diag_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
 
     loop {
-        let started = Instant::now();
+        // Set when an input arrives: decision latency = controller step + publishing.
+        let mut arrived: Option<Instant> = None;
         let step: Step = tokio::select! {
             r = terrain_stream.next() => match r {
-                Some(Ok((msg, _info))) => ctl.on_terrain(now_ns(), &msg),
+                Some(Ok((msg, _info))) => {
+                    arrived = Some(Instant::now());
+                    ctl.on_terrain(now_ns(), &msg)
+                }
                 Some(Err(e)) => {
                     shell.terrain_malformed += 1;
                     shell.last_rejection = format!("{}: undecodable message: {e}", t.terrain_class);
@@ -223,7 +227,10 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
                 None => break,
             },
             r = wheel_stream.next() => match r {
-                Some(Ok((msg, _info))) => ctl.on_wheel_state(now_ns(), &msg),
+                Some(Ok((msg, _info))) => {
+                    arrived = Some(Instant::now());
+                    ctl.on_wheel_state(now_ns(), &msg)
+                }
                 Some(Err(e)) => {
                     shell.wheel_state_malformed += 1;
                     shell.last_rejection = format!("{}: undecodable message: {e}", t.wheel_state);
@@ -263,8 +270,8 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
             cfg.simulation_budget_s,
             &t.wheel_reconfig,
         );
-        if decided {
-            let us = started.elapsed().as_secs_f64() * 1e6;
+        if let (true, Some(t)) = (decided, arrived) {
+            let us = t.elapsed().as_secs_f64() * 1e6;
             shell.last_latency_us = us;
             shell.max_latency_us = shell.max_latency_us.max(us);
         }
