@@ -317,6 +317,17 @@ fn bad_input_is_rejected_counted_and_good_input_still_works() {
         "{diag}"
     );
     assert!(n("table.file").ends_with("table.yaml"));
+    // After a flood of 2000 invalid messages: still deciding, every delivered one counted.
+    assert!(out["ok_flood"].as_bool().unwrap(), "{out}\n{log}");
+    let after = &out["after_flood"];
+    let rejected: u64 = after["terrain_class.rejected"]
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
+    println!("terrain_class.rejected after the flood: {rejected}");
+    assert!((9..=2008).contains(&rejected), "{after}");
+    assert_eq!(after["last_decision.terrain_key"], "dry_sand/slope:20");
 }
 
 /// End-to-end latency terrain_class → wheel_reconfig over loopback DDS (run with

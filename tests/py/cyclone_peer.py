@@ -304,7 +304,20 @@ def badinput(p, domain):
         if p.diags and p.diags[-1].get("last_decision.terrain_key") == "dry_sand/slope:10":
             break
         time.sleep(0.1)
-    return {"ok_first": ok_first, "ok_after": ok_after, "diagnostics": p.diags[-1] if p.diags else {},
+    counted = p.diags[-1] if p.diags else {}
+    # Flood: 2000 invalid messages as fast as possible, then good input must still work.
+    for _ in range(2000):
+        p.terrain(slope=math.nan)
+    ok_flood = p.drive_until("dry_sand/slope:20", slope=20.0)
+    p.diags.clear()
+    end = time.time() + 6.0
+    while time.time() < end:
+        p.poll()
+        if p.diags and p.diags[-1].get("last_decision.terrain_key") == "dry_sand/slope:20":
+            break
+        time.sleep(0.1)
+    return {"ok_first": ok_first, "ok_after": ok_after, "diagnostics": counted,
+            "ok_flood": ok_flood, "after_flood": p.diags[-1] if p.diags else {},
             "reconfigs": [r["terrain_key"] for r in p.reconfigs]}
 
 
