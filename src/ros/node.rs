@@ -339,9 +339,9 @@ fn handle(
             tokio::time::sleep(Duration::from_secs_f64(budget_s)).await;
             flag.store(true, Ordering::Relaxed);
         });
-        tokio::task::spawn_blocking(move || {
+        let work = tokio::task::spawn_blocking(move || {
             let stop = || cancel.load(Ordering::Relaxed);
-            let outcome = match OnDemand::decide(
+            match OnDemand::decide(
                 sim.as_ref(),
                 &table.grid,
                 &table.candidates,
@@ -353,8 +353,14 @@ fn handle(
                 Ok(cell) => SimOutcome::Done(cell),
                 Err(Error::Cancelled(_)) => SimOutcome::TimedOut,
                 Err(e) => SimOutcome::Failed(e.to_string()),
-            };
-            let _ = tx.blocking_send((key, outcome));
+            }
+        });
+        // Always answer the controller, even if the simulation task dies.
+        tokio::spawn(async move {
+            let outcome = work
+                .await
+                .unwrap_or_else(|e| SimOutcome::Failed(format!("simulation task failed: {e}")));
+            let _ = tx.send((key, outcome)).await;
         });
     }
 }
