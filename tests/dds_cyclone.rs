@@ -372,14 +372,20 @@ fn rss_kb(pid: u32) -> u64 {
         .unwrap_or(0)
 }
 
-/// Node resident memory under 100 Hz input (LOAD_SECONDS, default 180; `--ignored`).
+/// Node resident memory under 100 Hz input (LOAD_SECONDS, default 180; `--ignored`;
+/// `LATCH_SINGLE_SAMPLE=false` to compare without the writer swaps).
 #[test]
 #[ignore]
 fn memory_under_100_hz_input() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
     let d = domain(7);
-    let node = start_node(dir.path(), d, &[]);
+    let latch = std::env::var("LATCH_SINGLE_SAMPLE").unwrap_or_else(|_| "true".into());
+    let node = start_node(
+        dir.path(),
+        d,
+        &["-p", &format!("latch_single_sample:={latch}")],
+    );
     let secs = std::env::var("LOAD_SECONDS").unwrap_or_else(|_| "180".into());
     let pid = node.0.id();
     let start = std::sync::Arc::new(std::sync::Mutex::new(0u64));
