@@ -529,3 +529,28 @@ fn bad_messages_are_rejected_naming_the_field() {
         .reconfig
         .is_some());
 }
+
+#[test]
+fn stale_wheel_state_stops_at_its_timeout() {
+    let mut c = ctl(ControllerParams {
+        wheel_state_timeout_s: 0.5,
+        ..params()
+    });
+    let mut first_stop = None;
+    for i in 0..30u64 {
+        let t = i * 100 * MS;
+        c.on_terrain(t, &terrain("dry_sand", 0.0, 0.9));
+        if t <= 1000 * MS {
+            c.on_wheel_state(t, &wheels(0.13, 0.5, IDLE));
+        }
+        let s = c.tick(t);
+        let zero = s.pwm.unwrap().duty_cycle.iter().all(|d| *d == 0.0);
+        if zero && first_stop.is_none() && t > 0 {
+            first_stop = Some(t);
+            let r = s.reconfig.expect("reported");
+            assert!(r.reason.contains("wheel_state stale"), "{}", r.reason);
+        }
+    }
+    // Last wheel state at 1.0 s, timeout 0.5 s.
+    assert_eq!(first_stop, Some(1500 * MS));
+}
