@@ -67,9 +67,15 @@ fn topic<M: RosMessage>(
 /// either before each publish (`swap_delay` zero: no duplicates, but live readers wait for
 /// the new writer's discovery), or `swap_delay` after a publish on the current writer (fast
 /// path; live readers then get the newest command once more from the new writer).
+///
+/// The writers are made on the RustDDS participant directly: ros2-client's `Node` never
+/// forgets a writer it made, so swapping its publishers would grow the node's graph
+/// information without bound. (`ros2 topic info` still sees them through DDS discovery;
+/// `ros2 node info` does not list `wheel_reconfig` under this node.)
 struct LatchedPublisher {
     topic: rustdds::Topic,
-    publisher: Option<Publisher<WheelReconfig>>,
+    dds: rustdds::Publisher,
+    writer: Option<rustdds::no_key::DataWriterCdr<WheelReconfig>>,
     single_sample: bool,
     swap_delay: Duration,
     last: Option<WheelReconfig>,
@@ -77,33 +83,58 @@ struct LatchedPublisher {
 }
 
 impl LatchedPublisher {
-    fn fresh(&self, node: &mut Node) -> anyhow::Result<Publisher<WheelReconfig>> {
-        node.create_publisher(&self.topic, Some(qos::latched()))
-            .map_err(|e| anyhow!("wheel_reconfig publisher: {e:?}"))
+    fn new(
+        context: &Context,
+        topic: rustdds::Topic,
+        single_sample: bool,
+        swap_delay: Duration,
+    ) -> anyhow::Result<LatchedPublisher> {
+        let dds = context
+            .domain_participant()
+            .create_publisher(&rustdds::QosPolicies::from(&qos::latched()))
+            .map_err(|e| anyhow!("wheel_reconfig DDS publisher: {e:?}"))?;
+        Ok(LatchedPublisher {
+            topic,
+            dds,
+            writer: None,
+            single_sample,
+            swap_delay,
+            last: None,
+            swap_at: None,
+        })
     }
 
-    fn publish(&mut self, node: &mut Node, msg: WheelReconfig) -> anyhow::Result<()> {
+    fn fresh(&self) -> anyhow::Result<rustdds::no_key::DataWriterCdr<WheelReconfig>> {
+        self.dds
+            .create_datawriter_no_key_cdr::<WheelReconfig>(
+                &self.topic,
+                Some(rustdds::QosPolicies::from(&qos::latched())),
+            )
+            .map_err(|e| anyhow!("wheel_reconfig writer: {e:?}"))
+    }
+
+    fn publish(&mut self, msg: WheelReconfig) -> anyhow::Result<()> {
         if self.single_sample && self.swap_delay.is_zero() {
-            let p = self.fresh(node)?;
-            self.publisher = None;
-            self.publisher = Some(p);
-        } else if self.publisher.is_none() {
-            self.publisher = Some(self.fresh(node)?);
+            let w = self.fresh()?;
+            self.writer = None;
+            self.writer = Some(w);
+        } else if self.writer.is_none() {
+            self.writer = Some(self.fresh()?);
         }
         if self.single_sample && !self.swap_delay.is_zero() {
             self.last = Some(msg.clone());
             self.swap_at = Some(Instant::now() + self.swap_delay);
         }
-        match &self.publisher {
-            Some(p) => p
-                .publish(msg)
+        match &self.writer {
+            Some(w) => w
+                .write(msg, None)
                 .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}")),
             None => Ok(()),
         }
     }
 
     /// Swaps to a fresh writer holding only the newest command, when due.
-    fn maintain(&mut self, node: &mut Node) -> anyhow::Result<()> {
+    fn maintain(&mut self) -> anyhow::Result<()> {
         if self.swap_at.is_none_or(|t| Instant::now() < t) {
             return Ok(());
         }
@@ -111,10 +142,10 @@ impl LatchedPublisher {
         let Some(last) = self.last.take() else {
             return Ok(());
         };
-        let p = self.fresh(node)?;
-        p.publish(last)
+        let w = self.fresh()?;
+        w.write(last, None)
             .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}"))?;
-        self.publisher = Some(p);
+        self.writer = Some(w);
         Ok(())
     }
 }
@@ -170,14 +201,12 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
     let diag_pub = node
         .create_publisher::<DiagnosticArray>(&diag_topic, Some(diag_qos))
         .map_err(|e| anyhow!("publishing {}: {e:?}", t.diagnostics))?;
-    let mut reconfig_pub = LatchedPublisher {
-        topic: reconfig_topic,
-        publisher: None,
-        single_sample: cfg.latch_single_sample,
-        swap_delay: Duration::from_secs_f64(cfg.latch_swap_delay_s),
-        last: None,
-        swap_at: None,
-    };
+    let mut reconfig_pub = LatchedPublisher::new(
+        &context,
+        reconfig_topic,
+        cfg.latch_single_sample,
+        Duration::from_secs_f64(cfg.latch_swap_delay_s),
+    )?;
     let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
     let spin_task = tokio::spawn(async move {
         if let Err(e) = spinner.spin().await {
@@ -240,7 +269,7 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
             },
             Some((key, outcome)) = sim_rx.recv() => ctl.on_simulated(now_ns(), &key, outcome),
             _ = pwm_tick.tick() => {
-                if let Err(e) = reconfig_pub.maintain(&mut node) {
+                if let Err(e) = reconfig_pub.maintain() {
                     shell.publish_errors += 1;
                     tracing::warn!("{}: {e:#}", t.wheel_reconfig);
                 }
@@ -259,7 +288,6 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         };
         let decided = step.reconfig.is_some();
         handle(
-            &mut node,
             &mut reconfig_pub,
             &pwm_pub,
             step,
@@ -290,7 +318,6 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
 
 #[allow(clippy::too_many_arguments)]
 fn handle(
-    node: &mut Node,
     reconfig_pub: &mut LatchedPublisher,
     pwm_pub: &Publisher<PwmSetpoint>,
     step: Step,
@@ -312,7 +339,7 @@ fn handle(
             r.source,
             r.reason
         );
-        if let Err(e) = reconfig_pub.publish(node, r) {
+        if let Err(e) = reconfig_pub.publish(r) {
             shell.publish_errors += 1;
             tracing::warn!("{reconfig_topic}: {e:#}");
         }
