@@ -53,7 +53,8 @@ wheel_reconfig:
                                    # a transient-local writer's whole history; see SPEC 9): replace the writer
     latch_swap_delay_s: 0.2        # 0: a new writer before each command (no duplicates, ~20 ms slower delivery);
                                    # > 0: publish at once, swap to a fresh writer this long after (live readers
-                                   # get the newest command once more; late joiners in that window see history)
+                                   # get the newest command once more; late joiners in that window see history).
+                                   # Measured: each writer swap leaves ~4 kB RSS in RustDDS 0.15.1.
     qos:
       terrain_class: reliable      # reliable (ROS default, keep-last depth) or sensor_data (best effort, depth 5)
       wheel_state: reliable
