@@ -15,5 +15,7 @@ pub mod plant;
 
 pub use error::{Error, Result};
 pub mod cli;
+pub mod control;
 pub mod plot;
+pub mod ros;
 pub mod table;

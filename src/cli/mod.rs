@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 pub mod bag;
+pub mod node;
 pub mod optimize;
 pub mod output;
 pub mod simulate;
@@ -37,6 +38,8 @@ pub enum Command {
     /// Inspect rosbag2 MCAP bags.
     #[command(subcommand)]
     Bag(bag::Command),
+    /// The onboard ROS 2 node (`--ros-args` as in ROS 2; `--check` resolves and exits).
+    Node(node::Args),
 }
 
 /// Runs the command line and maps errors to exit codes (1: bad input or failed run).
@@ -49,6 +52,7 @@ pub fn main() -> ExitCode {
         Command::Table(c) => table::run(c),
         Command::Simulate(a) => simulate::run(a),
         Command::Bag(c) => bag::run(c),
+        Command::Node(a) => node::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
