@@ -17,7 +17,7 @@ wheel_reconfig:
     confidence_threshold: 0.6      # labels below this confidence (0-1) are ignored
     dwell_time_s: 1.0              # a changed decision must hold this long before it is sent (debounce)
     hysteresis: 0.1                # look-up hold, fraction of a grid spacing (0-0.5)
-    on_demand: true                # on a table miss, simulate every candidate (SteadyStateSimulator)
+    on_demand: true                # on a table miss, simulate every candidate with the table's model (plant or steady)
     simulation_budget_s: 0.5       # time budget of one on-demand decision; overrun -> FALLBACK
     cache_size: 64                 # on-demand results kept (oldest evicted)
 
@@ -33,7 +33,7 @@ wheel_reconfig:
     # Drive (pwm_setpoint)
     pwm_rate_hz: 20.0              # pwm_setpoint rate (1-1000 Hz)
     target_speed_m_s: 0.1          # commanded ground speed
-    wheel_load_n: 100.0            # static vertical load per wheel, for the expected torque (4.12-4.14)
+    wheel_load_n: 71.0             # static vertical load per wheel (57.42 kg x 3.711 m/s^2 / 3), for the expected torque (4.12-4.14)
     motor:                         # DC drive motor at the wheel shaft (thesis 4.3, Table 4.1)
       voltage_v: 24.0
       stall_torque_nm: 30.0

@@ -66,6 +66,8 @@ fn start_node(dir: &Path, domain: u16, extra: &[&str]) -> Proc {
         "terrain_timeout_s:=60.0".into(),
         "-p".into(),
         "wheel_state_timeout_s:=60.0".into(),
+        "-p".into(),
+        "wheel_load_n:=100.0".into(),
     ];
     args.extend(extra.iter().map(|s| s.to_string()));
     let child = Command::new(env!("CARGO_BIN_EXE_wheel-reconfig"))
@@ -414,11 +416,12 @@ fn memory_under_100_hz_input() {
 /// winner the library's on-demand decision gives; with a budget too small, FALLBACK.
 #[test]
 fn unknown_soil_is_simulated_on_demand_or_falls_back() {
-    use wheel_reconfig::table::{OnDemand, SteadyStateSimulator, Table, TerrainKind};
+    use wheel_reconfig::table::{OnDemand, Table, TerrainKind};
     require_cyclonedds();
     let shipped = Path::new(ROOT).join("config/lookup_table.yaml");
     let table = Table::load(&shipped, None).unwrap();
-    assert_eq!(table.model, "steady");
+    // The node simulates with the model the table names (the shipped table: the full plant).
+    let sim = wheel_reconfig::cli::table::simulator_by_name(&table.model).unwrap();
     let est = Soil {
         name: "estimated:unknown".into(),
         n: 0.9,
@@ -441,7 +444,7 @@ fn unknown_soil_is_simulated_on_demand_or_falls_back() {
     );
     let terrain = TerrainKind::Slope { slope_deg: 7.0 };
     let cell = OnDemand::decide(
-        &SteadyStateSimulator::default(),
+        sim.as_ref(),
         &table.grid,
         &table.candidates,
         &est,

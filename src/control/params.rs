@@ -92,7 +92,7 @@ impl Default for ControllerParams {
             wheel_state_timeout_s: 0.5,
             stale_action: StaleAction::Stop,
             target_speed_m_s: 0.1,
-            wheel_load_n: 100.0,
+            wheel_load_n: 71.0,
             motor: Motor::default(),
             pi: PiParams::default(),
             radius_tolerance_m: 0.002,

@@ -21,7 +21,9 @@ use crate::msgs::{
     DiagnosticArray, DiagnosticStatus, Header, KeyValue, PwmSetpoint, RosMessage, TerrainClass,
     WheelReconfig, WheelState,
 };
-use crate::table::{CandidateSimulator, OnDemand, OnDemandKey, SteadyStateSimulator, Table};
+use crate::table::{
+    CandidateSimulator, OnDemand, OnDemandKey, PlantSimulator, SteadyStateSimulator, Table,
+};
 
 /// Wall-clock time, ns since the epoch (header stamps and the controller's clock).
 fn now_ns() -> u64 {
@@ -47,6 +49,9 @@ struct ShellStats {
 fn simulator_for(table: &Table) -> Option<Arc<dyn CandidateSimulator + Send>> {
     match table.model.as_str() {
         "steady" => Some(Arc::new(SteadyStateSimulator::default())),
+        "plant" => PlantSimulator::builtin()
+            .ok()
+            .map(|p| Arc::new(p) as Arc<dyn CandidateSimulator + Send>),
         _ => None,
     }
 }
