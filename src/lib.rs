@@ -7,7 +7,9 @@
 //! control are deterministic and do no I/O beyond loading their configuration.
 
 pub mod design;
+pub mod bag;
 pub mod error;
+pub mod msgs;
 pub mod physics;
 
 pub use error::{Error, Result};
