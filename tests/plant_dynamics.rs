@@ -397,3 +397,41 @@ fn reverse_duty_drives_backwards_like_forwards() {
     );
     assert!(rev.mean_slip.iter().all(|s| s.abs() < 0.05));
 }
+
+#[test]
+fn shipped_course_is_driven_across_its_soils() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("config/courses/sand_to_loam_hill.yaml");
+    let t = Terrain::from_course_file(&path).unwrap();
+    let setup = Setup {
+        dt_s: 0.005,
+        ..Setup::default()
+    };
+    let mut p = Plant::new(RoverConfig::builtin().unwrap(), t, setup).unwrap();
+    let r = run(&mut p, 30.0, Some(0.1)).unwrap();
+    let mut seen = std::collections::BTreeSet::new();
+    for s in &r.trace {
+        for w in &s.wheels {
+            seen.insert(p.terrain().soil(w.soil_index).name.clone());
+        }
+    }
+    assert_eq!(seen.len(), 3, "{seen:?}");
+    assert!(
+        r.metrics.distance_m > 6.0 && !r.metrics.stuck,
+        "{:?}",
+        r.metrics
+    );
+}
+
+#[test]
+fn started_at_speed_on_flat_ground_slip_stays_near_zero() {
+    // Thesis Fig. 4.19: moving from the start, the slip stays near zero throughout.
+    let r = run(&mut plant("flat", 50.0, Start::Moving, 0.001), 10.0, None).unwrap();
+    for i in 0..3 {
+        assert!(
+            r.metrics.max_slip[i] < 0.02 && r.metrics.mean_slip[i].abs() < 0.02,
+            "{:?}",
+            r.metrics
+        );
+    }
+}

@@ -2,10 +2,12 @@
 
 pub mod bekker;
 pub mod contact;
+pub mod elastic;
 pub mod motor;
 pub mod quadrature;
 pub mod soil;
 
 pub use contact::{ContactAngles, Equilibrium, Wheel, WheelForces};
+pub use elastic::WheelModel;
 pub use motor::{Motor, MotorLaw};
 pub use soil::Soil;
