@@ -11,6 +11,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/WheelState.msg"
   "msg/WheelReconfig.msg"
   "msg/PwmSetpoint.msg"
+  "msg/PlantState.msg"
   DEPENDENCIES std_msgs
 )
 

@@ -6,8 +6,8 @@
 //! (CLI, ROS 2 node, bags). Lower layers never import higher ones; physics, plant, table and
 //! control are deterministic and do no I/O beyond loading their configuration.
 
-pub mod design;
 pub mod bag;
+pub mod design;
 pub mod error;
 pub mod msgs;
 pub mod physics;
@@ -17,4 +17,5 @@ pub use error::{Error, Result};
 pub mod cli;
 pub mod control;
 pub mod plot;
+pub mod replay;
 pub mod table;

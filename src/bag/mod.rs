@@ -6,6 +6,7 @@
 mod info;
 mod qos;
 mod reader;
+pub mod replay;
 mod writer;
 
 pub use info::{info, BagInfo, FileInfo, TopicInfo};

@@ -8,6 +8,7 @@ use std::process::ExitCode;
 pub mod bag;
 pub mod optimize;
 pub mod output;
+pub mod replay;
 pub mod simulate;
 pub mod soils;
 pub mod table;
@@ -37,6 +38,8 @@ pub enum Command {
     /// Inspect rosbag2 MCAP bags.
     #[command(subcommand)]
     Bag(bag::Command),
+    /// Replay recorded bags through the controller and the full plant model.
+    Replay(Box<replay::Args>),
 }
 
 /// Runs the command line and maps errors to exit codes (1: bad input or failed run).
@@ -49,6 +52,7 @@ pub fn main() -> ExitCode {
         Command::Table(c) => table::run(c),
         Command::Simulate(a) => simulate::run(a),
         Command::Bag(c) => bag::run(c),
+        Command::Replay(a) => replay::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

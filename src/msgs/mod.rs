@@ -8,11 +8,13 @@
 //! built from the `.msg` files with `include_str!` so the two cannot drift.
 
 mod cdr;
+mod plant;
 mod standard;
 mod validate;
 mod wheel;
 
 pub use cdr::{decode, decode_payload, encode, encode_payload, CdrError, ENCAPSULATION_CDR_LE};
+pub use plant::PlantState;
 pub use standard::{Clock, DiagnosticArray, DiagnosticStatus, Header, KeyValue, Time};
 pub use validate::{check_finite, check_lengths, Validate};
 pub use wheel::{

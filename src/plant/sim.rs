@@ -376,6 +376,18 @@ impl Plant {
         &self.terrain
     }
 
+    /// Replaces the ground (the bag replay extends it as terrain messages arrive); the step
+    /// is checked against the new soils as in [`Plant::new`], and on failure the old ground
+    /// stays.
+    pub fn set_terrain(&mut self, terrain: Terrain) -> Result<()> {
+        let old = std::mem::replace(&mut self.terrain, terrain);
+        if let Err(e) = self.check_step() {
+            self.terrain = old;
+            return Err(e);
+        }
+        Ok(())
+    }
+
     pub fn mass_model(&self) -> &MassModel {
         &self.mass_model
     }

@@ -290,6 +290,65 @@ impl Terrain {
         })
     }
 
+    /// A terrain from absolute ground vertices (x strictly increasing, flat beyond both ends)
+    /// and soil segments `(start_m, end_m, soil)` covering it in order (the first soil before
+    /// the first segment, the last one after the last). Used by the bag replay, which builds
+    /// the ground from the terrain stream as the rover drives.
+    pub fn from_parts(
+        name: &str,
+        vertices: &[[f64; 2]],
+        segments: Vec<(f64, f64, Soil)>,
+    ) -> Result<Terrain> {
+        let bad = |reason: String| Error::InvalidParameter {
+            what: format!("terrain '{name}'"),
+            value: f64::NAN,
+            reason,
+        };
+        if vertices.len() < 2 || segments.is_empty() {
+            return Err(bad(
+                "needs at least two vertices and one soil segment".into()
+            ));
+        }
+        for (i, w) in vertices.windows(2).enumerate() {
+            let ok = w.iter().all(|p| p[0].is_finite() && p[1].is_finite());
+            if !ok || w[1][0] <= w[0][0] {
+                return Err(bad(format!(
+                    "vertex {} must be finite with x greater than the previous one",
+                    i + 1
+                )));
+            }
+        }
+        let mut soils: Vec<Soil> = Vec::new();
+        let mut segs = Vec::with_capacity(segments.len());
+        for (start, end, soil) in segments {
+            if !(end > start) {
+                return Err(bad(format!("soil segment [{start}, {end}] is empty")));
+            }
+            if let Some(&(_, prev_end, _)) = segs.last() {
+                let prev_end: f64 = prev_end;
+                if (start - prev_end).abs() > TOUCH_TOL_M {
+                    return Err(bad(format!(
+                        "soil segment at {start} m does not touch {prev_end} m"
+                    )));
+                }
+            }
+            let idx = match soils.iter().position(|s| *s == soil) {
+                Some(k) => k,
+                None => {
+                    soils.push(soil);
+                    soils.len() - 1
+                }
+            };
+            segs.push((start, end, idx));
+        }
+        Ok(Terrain {
+            pts: extend_flat(vertices.iter().map(|p| Vector2::new(p[0], p[1])).collect()),
+            segments: segs,
+            soils,
+            name: name.to_string(),
+        })
+    }
+
     /// Ground vertices (for plots).
     pub fn vertices(&self) -> &[Vector2<f64>] {
         &self.pts

@@ -1,0 +1,28 @@
+# Ground truth of the simulated rocker-bogie plant (one side of the thesis's planar model),
+# as the bag replay publishes it; per-wheel arrays are ordered rear, middle, front (wheel_name).
+std_msgs/Header header
+float64 time_s               # plant time since the start of the replay (s)
+float64 pivot_b_x_m          # bogie pivot B, x (m)
+float64 pivot_b_y_m          # bogie pivot B, y (m)
+float64 cg_x_m               # rover centre of gravity, x (m)
+float64 cg_y_m               # rover centre of gravity, y (m)
+float64 pitch_deg            # rocker and chassis pitch, nose up positive (deg)
+float64 bogie_deg            # bogie angle relative to the rocker (deg)
+float64 radius_m             # current wheel radius (m)
+float64 width_m              # current wheel width (m)
+uint8 actuator_status        # wheel actuator: 0 idle, 1 moving, 2 fault (as WheelState)
+float64 power_w              # electrical input power of the three motors (W)
+float64 energy_j             # net electrical energy since the start (J)
+float64 distance_m           # distance travelled by pivot B since the start (m)
+string[] wheel_name
+float64[] wheel_x_m          # wheel centre, x (m)
+float64[] wheel_y_m          # wheel centre, y (m)
+float64[] ground_y_m         # ground height under the wheel centre (m)
+float64[] sinkage_m          # wheel sinkage (m)
+float64[] slip               # slip ratio (-)
+float64[] drawbar_pull_n     # drawbar pull (N)
+float64[] normal_force_n     # normal force (N)
+float64[] motor_torque_nm    # motor torque (N m)
+float64[] motor_power_w      # motor electrical input power (W)
+float64[] egp_pa             # effective ground pressure (Pa)
+float64[] duty_cycle         # applied PWM duty (percent)

@@ -1,0 +1,459 @@
+//! The replay shell: reads a bag in log-time order, passes every ROS 2 channel through to the
+//! output bag as raw bytes (schema and QoS kept), feeds the terrain stream (and recorded
+//! wheel state) to [`crate::replay::Engine`] and writes what it simulates under a topic
+//! prefix (default `/replay`: `/replay/wheel_state`, `/replay/wheel_reconfig`,
+//! `/replay/pwm_setpoint`, `/replay/plant_state`), so recorded and simulated topics stay
+//! apart. Memory: one message at a time; the output bag is written as the replay goes and
+//! appears only when complete ([`BagWriter::finish`]); any error leaves no output.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use super::{BagReader, BagWriter, ChannelInfo, QosProfile, TopicId, WriterOptions};
+use crate::error::{Error, Result};
+use crate::msgs::{PlantState, PwmSetpoint, RosMessage, TerrainClass, WheelReconfig, WheelState};
+use crate::replay::report::{ChannelReport, ReplayReport};
+use crate::replay::{Emit, Engine, Finished, Output, ReplayConfig};
+use crate::table::{CandidateSimulator, Table};
+
+/// Bag topics the replay reads (after `--remap`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Topics {
+    pub terrain_class: String,
+    pub wheel_state: String,
+    pub wheel_reconfig: String,
+    pub pwm_setpoint: String,
+}
+
+impl Default for Topics {
+    fn default() -> Self {
+        Topics {
+            terrain_class: "/terrain_class".into(),
+            wheel_state: "/wheel_state".into(),
+            wheel_reconfig: "/wheel_reconfig".into(),
+            pwm_setpoint: "/pwm_setpoint".into(),
+        }
+    }
+}
+
+impl Topics {
+    /// Applies one `FROM:=TO` remap (FROM is a default topic name, with or without `/`).
+    pub fn remap(&mut self, rule: &str) -> Result<()> {
+        let bad = |why: &str| Error::InvalidParameter {
+            what: format!("--remap '{rule}'"),
+            value: f64::NAN,
+            reason: why.into(),
+        };
+        let (from, to) = rule
+            .split_once(":=")
+            .ok_or_else(|| bad("expected FROM:=TO"))?;
+        if to.trim().is_empty() {
+            return Err(bad("the target topic is empty"));
+        }
+        let from = from.trim().trim_start_matches('/');
+        let to = to.trim().to_string();
+        match from {
+            "terrain_class" => self.terrain_class = to,
+            "wheel_state" => self.wheel_state = to,
+            "wheel_reconfig" => self.wheel_reconfig = to,
+            "pwm_setpoint" => self.pwm_setpoint = to,
+            _ => {
+                return Err(bad(
+                    "FROM must be terrain_class, wheel_state, wheel_reconfig or pwm_setpoint",
+                ))
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Everything a replay needs besides the bag.
+#[derive(Debug, Clone)]
+pub struct ReplayOptions {
+    pub config: ReplayConfig,
+    pub topics: Topics,
+    /// Window, seconds from the bag's first message.
+    pub start_s: Option<f64>,
+    pub end_s: Option<f64>,
+    /// Output bag (`.mcap`), if wanted.
+    pub out: Option<PathBuf>,
+    /// Prefix of the simulated topics.
+    pub prefix: String,
+    /// Show a progress bar (drawn only on a terminal).
+    pub progress: bool,
+}
+
+/// What one channel is used as.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Role {
+    Terrain,
+    WheelState,
+    Reconfig,
+    Pwm,
+    None,
+}
+
+/// The output bag: pass-through channels and the simulated topics.
+struct Sink {
+    writer: Option<BagWriter>,
+    pass: BTreeMap<String, TopicId>,
+    sim: Option<[TopicId; 4]>,
+    written: u64,
+}
+
+impl Sink {
+    fn raw(&mut self, topic: &str, t: u64, data: &[u8]) -> Result<bool> {
+        match (self.writer.as_mut(), self.pass.get(topic)) {
+            (Some(w), Some(id)) => {
+                w.write_raw(*id, t, data)?;
+                self.written += 1;
+                Ok(true)
+            }
+            _ => Ok(false),
+        }
+    }
+}
+
+impl Emit for Sink {
+    fn emit(&mut self, t: u64, out: Output) -> Result<()> {
+        let (Some(w), Some(ids)) = (self.writer.as_mut(), self.sim) else {
+            return Ok(());
+        };
+        match out {
+            Output::WheelState(m) => w.write(ids[0], t, &m)?,
+            Output::WheelReconfig(m) => w.write(ids[1], t, &m)?,
+            Output::PwmSetpoint(m) => w.write(ids[2], t, &m)?,
+            Output::PlantState(m) => w.write(ids[3], t, m.as_ref())?,
+        }
+        self.written += 1;
+        Ok(())
+    }
+}
+
+/// The channel for `topic`, or else the only channel of type `T` not under `prefix`.
+fn find_channel<'a, T: RosMessage>(
+    channels: &'a [ChannelInfo],
+    topic: &str,
+    prefix: &str,
+) -> Option<&'a ChannelInfo> {
+    if let Some(c) = channels.iter().find(|c| c.topic == topic) {
+        return Some(c);
+    }
+    let mut of_type = channels
+        .iter()
+        .filter(|c| c.ros_type == T::ros_type() && !c.topic.starts_with(prefix));
+    match (of_type.next(), of_type.next()) {
+        (Some(c), None) => Some(c),
+        _ => None,
+    }
+}
+
+fn window_ns(s: Option<f64>, what: &str) -> Result<Option<u64>> {
+    match s {
+        None => Ok(None),
+        Some(v) if v.is_finite() && v >= 0.0 => Ok(Some((v * 1e9).round() as u64)),
+        Some(v) => Err(Error::InvalidParameter {
+            what: what.into(),
+            value: v,
+            reason: "must be a non-negative number of seconds from the bag start".into(),
+        }),
+    }
+}
+
+/// Replays `bag` (see the module doc) and returns the report and plot series.
+pub fn replay(
+    bag: &Path,
+    table: Arc<Table>,
+    sim: Box<dyn CandidateSimulator>,
+    opts: &ReplayOptions,
+) -> Result<Finished> {
+    let start_off = window_ns(opts.start_s, "--start")?.unwrap_or(0);
+    let end_off = window_ns(opts.end_s, "--end")?;
+    if end_off.is_some_and(|e| e < start_off) {
+        return Err(Error::InvalidParameter {
+            what: "--end".into(),
+            value: opts.end_s.unwrap_or(f64::NAN),
+            reason: "must not be before --start".into(),
+        });
+    }
+    let mut reader = BagReader::open(bag)?;
+    let channels = reader.channels().to_vec();
+    let mut warnings: Vec<String> = reader.warnings().to_vec();
+    let prefix = opts.prefix.trim_end_matches('/').to_string();
+    let topics = &opts.topics;
+    let terrain = find_channel::<TerrainClass>(&channels, &topics.terrain_class, &prefix)
+        .filter(|c| c.ros_type == TerrainClass::ros_type());
+    let mut roles: BTreeMap<String, Role> = BTreeMap::new();
+    let mut role_for =
+        |c: Option<&ChannelInfo>, ty: &str, role: Role, warnings: &mut Vec<String>| {
+            if let Some(c) = c {
+                if c.ros_type == ty && c.problem.is_none() {
+                    roles.insert(c.topic.clone(), role);
+                } else {
+                    warnings.push(format!(
+                        "topic {}: type '{}' is not {ty}; not used",
+                        c.topic, c.ros_type
+                    ));
+                }
+            }
+        };
+    role_for(
+        terrain,
+        TerrainClass::ros_type(),
+        Role::Terrain,
+        &mut warnings,
+    );
+    let ws = find_channel::<WheelState>(&channels, &topics.wheel_state, &prefix);
+    role_for(ws, WheelState::ros_type(), Role::WheelState, &mut warnings);
+    let rc = find_channel::<WheelReconfig>(&channels, &topics.wheel_reconfig, &prefix);
+    role_for(rc, WheelReconfig::ros_type(), Role::Reconfig, &mut warnings);
+    let pwm = find_channel::<PwmSetpoint>(&channels, &topics.pwm_setpoint, &prefix);
+    role_for(pwm, PwmSetpoint::ros_type(), Role::Pwm, &mut warnings);
+    let terrain_found = roles.values().any(|r| *r == Role::Terrain);
+    if !terrain_found {
+        warnings.push(format!(
+            "no terrain topic found: the bag has no {} channel of type {} (remap with \
+             --remap terrain_class:=TOPIC); channels were passed through, nothing was simulated",
+            topics.terrain_class,
+            TerrainClass::ros_type()
+        ));
+    }
+    let ws_recorded = roles.values().any(|r| *r == Role::WheelState);
+    let mut config = opts.config.clone();
+    config.use_recorded_wheel_state &= ws_recorded;
+
+    // Output bag: pass-through channels first (sorted by topic), then the simulated ones.
+    let mut sink = Sink {
+        writer: None,
+        pass: BTreeMap::new(),
+        sim: None,
+        written: 0,
+    };
+    let sim_topics: Vec<String> = [
+        "wheel_state",
+        "wheel_reconfig",
+        "pwm_setpoint",
+        "plant_state",
+    ]
+    .iter()
+    .map(|t| format!("{prefix}/{t}"))
+    .collect();
+    if let Some(out) = &opts.out {
+        let mut w = BagWriter::create(out, WriterOptions::default())?;
+        for c in &channels {
+            if sim_topics.contains(&c.topic) {
+                return Err(Error::InvalidParameter {
+                    what: "--prefix".into(),
+                    value: f64::NAN,
+                    reason: format!(
+                        "the bag already has {}; choose another prefix for the simulated topics",
+                        c.topic
+                    ),
+                });
+            }
+            if c.problem.is_none() {
+                let id = w.add_topic_raw(
+                    &c.topic,
+                    &c.ros_type,
+                    &c.schema_text,
+                    &c.offered_qos_profiles,
+                )?;
+                sink.pass.insert(c.topic.clone(), id);
+            }
+        }
+        if terrain_found {
+            let reliable = [QosProfile::reliable(10)];
+            let latched = [QosProfile::latched(1)];
+            sink.sim = Some([
+                w.add_topic_for::<WheelState>(&sim_topics[0], &reliable)?,
+                w.add_topic_for::<WheelReconfig>(&sim_topics[1], &latched)?,
+                w.add_topic_for::<PwmSetpoint>(&sim_topics[2], &reliable)?,
+                w.add_topic_for::<PlantState>(&sim_topics[3], &reliable)?,
+            ]);
+        }
+        sink.writer = Some(w);
+    }
+    let mut reports: BTreeMap<String, ChannelReport> = channels
+        .iter()
+        .map(|c| {
+            let role = roles.get(&c.topic).copied().unwrap_or(Role::None);
+            (
+                c.topic.clone(),
+                ChannelReport {
+                    topic: c.topic.clone(),
+                    ros_type: c.ros_type.clone(),
+                    messages: 0,
+                    passed_through: opts.out.is_some() && c.problem.is_none(),
+                    used_as: match role {
+                        Role::Terrain => "terrain_class",
+                        Role::WheelState if config.use_recorded_wheel_state => "wheel_state",
+                        Role::WheelState => "recorded wheel_state (compared)",
+                        Role::Reconfig => "recorded wheel_reconfig (compared)",
+                        Role::Pwm => "recorded pwm_setpoint (compared)",
+                        Role::None => "none",
+                    }
+                    .into(),
+                    undecodable: 0,
+                    warning: c.problem.clone().map(|p| format!("{p}: skipped")),
+                },
+            )
+        })
+        .collect();
+
+    let bar = if opts.progress {
+        let b = indicatif::ProgressBar::new_spinner();
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{spinner} replay {pos} messages, {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+
+    let mut engine: Option<Engine> = None;
+    let mut bag_start: Option<u64> = None;
+    let mut last_t: Option<u64> = None;
+    let mut read = 0u64;
+    let mut table_sim = Some((table.clone(), sim));
+    while let Some(m) = reader.next_message()? {
+        read += 1;
+        if read % 4096 == 0 {
+            bar.set_position(read);
+            if let Some(s) = bag_start {
+                bar.set_message(format!(
+                    "{:.0} s of bag",
+                    (m.log_time_ns.saturating_sub(s)) as f64 * 1e-9
+                ));
+            }
+        }
+        let t0 = *bag_start.get_or_insert(m.log_time_ns);
+        let rel = m.log_time_ns.saturating_sub(t0);
+        if rel < start_off {
+            continue;
+        }
+        if end_off.is_some_and(|e| rel > e) {
+            break;
+        }
+        if engine.is_none() && terrain_found {
+            if let Some((t, s)) = table_sim.take() {
+                engine = Some(Engine::new(config.clone(), t, s, t0, t0 + start_off)?);
+            }
+        }
+        if let Some(e) = engine.as_mut() {
+            e.advance_to(m.log_time_ns, &mut sink)?;
+        }
+        last_t = Some(m.log_time_ns);
+        sink.raw(&m.topic, m.log_time_ns, &m.data)?;
+        let topic: &str = &m.topic;
+        let role = roles.get(topic).copied().unwrap_or(Role::None);
+        let rep = reports.get_mut(topic);
+        let bad = |err: Error, rep: Option<&mut ChannelReport>| {
+            if let Some(r) = rep {
+                r.undecodable += 1;
+                if r.warning.is_none() {
+                    r.warning = Some(format!("undecodable message skipped: {err}"));
+                }
+            }
+        };
+        if let Some(r) = rep {
+            r.messages += 1;
+        }
+        let rep = reports.get_mut(topic);
+        let Some(e) = engine.as_mut() else {
+            continue;
+        };
+        match role {
+            Role::Terrain => match m.decode::<TerrainClass>() {
+                Ok(msg) => e.on_terrain(m.log_time_ns, &msg, &mut sink)?,
+                Err(err) => bad(err, rep),
+            },
+            Role::WheelState => match m.decode::<WheelState>() {
+                Ok(msg) => e.on_recorded_wheel_state(m.log_time_ns, &msg, topic, &mut sink)?,
+                Err(err) => bad(err, rep),
+            },
+            Role::Reconfig => match m.decode::<WheelReconfig>() {
+                Ok(msg) => e.on_recorded_reconfig(m.log_time_ns, &msg, topic),
+                Err(err) => bad(err, rep),
+            },
+            Role::Pwm => match m.decode::<PwmSetpoint>() {
+                Ok(msg) => e.on_recorded_pwm(&msg, topic),
+                Err(err) => bad(err, rep),
+            },
+            Role::None => {}
+        }
+    }
+    bar.finish_and_clear();
+    let t0 = bag_start.unwrap_or(0);
+    if bag_start.is_none() {
+        warnings.push("the bag has no messages".into());
+    }
+    let end = last_t.unwrap_or(t0 + start_off);
+    let mut finished = match engine {
+        Some(e) => e.finish(end, &mut sink)?,
+        None => Finished {
+            report: empty_report(),
+            plots: crate::replay::Plots::empty(),
+        },
+    };
+    let r = &mut finished.report;
+    r.bag = bag.display().to_string();
+    r.terrain_topic = terrain.map_or(topics.terrain_class.clone(), |c| c.topic.clone());
+    r.terrain_topic_found = terrain_found;
+    if !ws_recorded && !terrain_found {
+        r.wheel_state_source = "none".into();
+    }
+    r.start_s = start_off as f64 * 1e-9;
+    r.end_s = end.saturating_sub(t0) as f64 * 1e-9;
+    for rep in reports.values() {
+        if let Some(w) = &rep.warning {
+            warnings.push(format!("topic {}: {w}", rep.topic));
+        }
+    }
+    warnings.append(&mut r.warnings);
+    r.warnings = warnings;
+    r.channels = reports.into_values().collect();
+    r.messages_read = read;
+    if let Some(w) = sink.writer.take() {
+        r.messages_written = sink.written;
+        let path = w.finish()?;
+        r.output_bag = Some(path.display().to_string());
+    }
+    Ok(finished)
+}
+
+fn empty_report() -> ReplayReport {
+    ReplayReport {
+        bag: String::new(),
+        output_bag: None,
+        terrain_topic: String::new(),
+        terrain_topic_found: false,
+        terrain_messages: 0,
+        wheel_state_source: "none".into(),
+        start_s: 0.0,
+        end_s: 0.0,
+        simulated_s: 0.0,
+        plant_dt_s: 0.0,
+        energy_j: 0.0,
+        mean_power_w: 0.0,
+        mean_slip: 0.0,
+        max_slip: 0.0,
+        mean_egp_pa: 0.0,
+        distance_m: 0.0,
+        cg_height_gain_m: 0.0,
+        rover_mass_kg: 0.0,
+        gravity_work_j: 0.0,
+        reconfiguration_count: 0,
+        reconfigurations: Vec::new(),
+        time_per_configuration: Vec::new(),
+        actuator_moving_s: 0.0,
+        stuck_events: Vec::new(),
+        controller: Default::default(),
+        recorded: Default::default(),
+        channels: Vec::new(),
+        messages_read: 0,
+        messages_written: 0,
+        warnings: Vec::new(),
+    }
+}
