@@ -1,0 +1,236 @@
+//! End-to-end replay: a bag written by the Python `rosbags` writer from our `.msg` files
+//! (terrain changing soil and slope) is replayed; the output bag is decoded with two
+//! independent Python readers; two runs give byte-identical outputs.
+
+use assert_cmd::Command;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+const CHANGE_S: f64 = 6.0;
+const END_S: f64 = 30.0;
+
+fn py(script: &str, args: &[&str]) -> Vec<u8> {
+    let out = std::process::Command::new("python3")
+        .arg(format!("{ROOT}/tests/py/{script}"))
+        .args(args)
+        .output()
+        .expect("python3 (tests/requirements.txt)");
+    assert!(
+        out.status.success(),
+        "{script}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+fn make_bag(dir: &Path) -> PathBuf {
+    let bag = dir.join("terrain_bag");
+    let segs = format!(
+        r#"[{{"until_s":{CHANGE_S},"soil":"dry_sand"}},{{"until_s":{END_S},"soil":"mars_simulant","slope_deg":10}}]"#
+    );
+    py("make_terrain_bag.py", &[bag.to_str().unwrap(), &segs]);
+    bag
+}
+
+fn replay(bag: &Path, out: &Path, report: &Path, plots: &Path) -> Value {
+    Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(ROOT)
+        .args([
+            "replay",
+            bag.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .args([
+            "--report",
+            report.to_str().unwrap(),
+            "--plot",
+            plots.to_str().unwrap(),
+        ])
+        .assert()
+        .success();
+    serde_json::from_slice(&std::fs::read(report).unwrap()).unwrap()
+}
+
+/// The shipped table's winner radius for a soil and terrain, read from the YAML file.
+fn table_winner(soil: &str, kind: &str, slope: Option<f64>) -> f64 {
+    let t: serde_yaml::Value = serde_yaml::from_str(
+        &std::fs::read_to_string(format!("{ROOT}/config/lookup_table.yaml")).unwrap(),
+    )
+    .unwrap();
+    for c in t["cells"].as_sequence().unwrap() {
+        let tk = &c["terrain"];
+        if c["soil"].as_str() == Some(soil)
+            && tk["kind"].as_str() == Some(kind)
+            && slope.is_none_or(|s| tk["slope_deg"].as_f64() == Some(s))
+        {
+            return c["winner_radius_m"].as_f64().unwrap();
+        }
+    }
+    panic!("no cell {soil}/{kind}");
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+#[test]
+fn rosbags_written_terrain_bag_replays_and_decodes_with_independent_readers() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = make_bag(dir.path());
+    let out = dir.path().join("out.mcap");
+    let r = replay(
+        &bag,
+        &out,
+        &dir.path().join("r.json"),
+        &dir.path().join("plots"),
+    );
+    assert_eq!(r["terrain_topic_found"], true);
+    assert_eq!(
+        r["terrain_messages"].as_u64(),
+        Some((END_S * 10.0) as u64 + 1)
+    );
+
+    // Reconfigurations: the flat dry-sand winner at the start, then the mars_simulant
+    // 10° winner once the dwell time (1 s default) after the change has passed.
+    let rc = r["reconfigurations"].as_array().unwrap();
+    assert_eq!(rc.len(), 2, "{rc:?}");
+    assert_eq!(
+        rc[0]["to_radius_m"].as_f64(),
+        Some(table_winner("dry_sand", "flat", None))
+    );
+    let second = &rc[1];
+    let t = second["time_s"].as_f64().unwrap();
+    assert!(
+        t >= CHANGE_S + 1.0 - 1e-9 && t <= CHANGE_S + 1.0 + 0.15,
+        "reconfig at {t}"
+    );
+    let winner = table_winner("mars_simulant", "slope", Some(10.0));
+    assert!((second["to_radius_m"].as_f64().unwrap() - winner).abs() < 1e-9);
+    assert_eq!(second["source"], "table");
+
+    // Independent readers agree on topics and counts; closed-form counts of the simulated
+    // topics (10 Hz plant state, 50 Hz wheel state, 20 Hz PWM over the 30 s window).
+    let d: Value =
+        serde_json::from_slice(&py("replay_check.py", &[out.to_str().unwrap()])).unwrap();
+    assert_eq!(d["rosbags"], d["mcap"]);
+    let n = |t: &str| d["rosbags"][t].as_u64().unwrap();
+    assert_eq!(n("/terrain_class"), 301);
+    assert_eq!(n("/note"), 31);
+    assert_eq!(n("/replay/plant_state"), 301);
+    assert_eq!(n("/replay/wheel_state"), 1501);
+    assert_eq!(n("/replay/pwm_setpoint"), 601);
+    assert_eq!(n("/replay/wheel_reconfig"), 2);
+    assert_eq!(
+        d["plant_state"], d["plant_state_mcap"],
+        "rosbags and mcap_ros2 decode alike"
+    );
+    let rec = d["reconfig"].as_array().unwrap();
+    assert!((rec[1]["radius_m"][0].as_f64().unwrap() - winner).abs() < 1e-9);
+
+    // Physics on the decoded plant state: energy ≥ m·g·Δh (electrical energy covers at
+    // least the potential energy gained); slip rises on the slope.
+    let ps = d["plant_state"].as_array().unwrap();
+    let t0 = d["t0"].as_u64().unwrap();
+    let at = |p: &Value| (p["t"].as_u64().unwrap() - t0) as f64 * 1e-9;
+    let dh = ps.last().unwrap()["cg_y_m"].as_f64().unwrap() - ps[0]["cg_y_m"].as_f64().unwrap();
+    assert!(dh > 0.1, "the rover climbed ({dh} m)");
+    let energy = r["energy_j"].as_f64().unwrap();
+    let m = r["rover_mass_kg"].as_f64().unwrap();
+    let rover: serde_yaml::Value = serde_yaml::from_str(
+        &std::fs::read_to_string(format!("{ROOT}/config/rover.yaml")).unwrap(),
+    )
+    .unwrap();
+    let g = rover["gravity_mps2"].as_f64().unwrap();
+    assert!(
+        energy >= m * g * dh,
+        "energy {energy} J < m g dh {}",
+        m * g * dh
+    );
+    assert!((ps.last().unwrap()["energy_j"].as_f64().unwrap() - energy).abs() < 1e-6 * energy);
+    let slip_in = |a: f64, b: f64| {
+        let v: Vec<f64> = ps
+            .iter()
+            .filter(|p| (a..b).contains(&at(p)))
+            .map(|p| mean(&serde_json::from_value::<Vec<f64>>(p["slip"].clone()).unwrap()))
+            .collect();
+        mean(&v)
+    };
+    let (flat, slope) = (slip_in(3.0, CHANGE_S), slip_in(15.0, END_S));
+    assert!(slope > flat + 0.02, "slip flat {flat} vs slope {slope}");
+    assert!(r["mean_slip"].as_f64().unwrap() > 0.0);
+    for f in ["terrain.svg", "slip.svg", "wheel_size.svg", "power.svg"] {
+        let svg = std::fs::read_to_string(dir.path().join("plots").join(f)).unwrap();
+        assert!(svg.contains("<svg") && svg.contains("polyline"), "{f}");
+    }
+}
+
+#[test]
+fn two_runs_give_byte_identical_outputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = make_bag(dir.path());
+    let (out, rep, plots) = (
+        dir.path().join("o.mcap"),
+        dir.path().join("r.json"),
+        dir.path().join("p"),
+    );
+    replay(&bag, &out, &rep, &plots);
+    let first: Vec<Vec<u8>> = [
+        out.clone(),
+        rep.clone(),
+        plots.join("terrain.svg"),
+        plots.join("power.svg"),
+    ]
+    .iter()
+    .map(|p| std::fs::read(p).unwrap())
+    .collect();
+    replay(&bag, &out, &rep, &plots);
+    let second: Vec<Vec<u8>> = [out, rep, plots.join("terrain.svg"), plots.join("power.svg")]
+        .iter()
+        .map(|p| std::fs::read(p).unwrap())
+        .collect();
+    for (i, (a, b)) in first.iter().zip(&second).enumerate() {
+        assert!(a == b, "output {i} differs between runs");
+    }
+}
+
+#[test]
+fn remap_and_window() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("remapped");
+    let segs = r#"[{"until_s":10,"soil":"dry_sand"}]"#;
+    py(
+        "make_terrain_bag.py",
+        &[
+            bag.to_str().unwrap(),
+            segs,
+            "--topic",
+            "/rover/terrain_class",
+        ],
+    );
+    let out = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(ROOT)
+        .args([
+            "replay",
+            bag.to_str().unwrap(),
+            "--json",
+            "--start",
+            "2",
+            "--end",
+            "5",
+        ])
+        .args(["--remap", "/terrain_class:=/rover/terrain_class"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let r: Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(r["terrain_topic"], "/rover/terrain_class");
+    // Messages at 2.0, 2.1, …, 5.0 s.
+    assert_eq!(r["terrain_messages"].as_u64(), Some(31));
+    assert!((r["simulated_s"].as_f64().unwrap() - 3.0).abs() < 1e-9);
+}
