@@ -104,7 +104,7 @@ fn rosbags_written_terrain_bag_replays_and_decodes_with_independent_readers() {
     let second = &rc[1];
     let t = second["time_s"].as_f64().unwrap();
     assert!(
-        t >= CHANGE_S + 1.0 - 1e-9 && t <= CHANGE_S + 1.0 + 0.15,
+        (CHANGE_S + 1.0 - 1e-9..=CHANGE_S + 1.0 + 0.15).contains(&t),
         "reconfig at {t}"
     );
     let winner = table_winner("mars_simulant", "slope", Some(10.0));

@@ -182,8 +182,8 @@ pub fn replay(
     let mut warnings: Vec<String> = reader.warnings().to_vec();
     let prefix = opts.prefix.trim_end_matches('/').to_string();
     let topics = &opts.topics;
-    let terrain = find_channel::<TerrainClass>(&channels, &topics.terrain_class, &prefix)
-        .filter(|c| c.ros_type == TerrainClass::ros_type());
+    let terrain_any = find_channel::<TerrainClass>(&channels, &topics.terrain_class, &prefix);
+    let terrain = terrain_any.filter(|c| c.ros_type == TerrainClass::ros_type());
     let mut roles: BTreeMap<String, Role> = BTreeMap::new();
     let mut role_for =
         |c: Option<&ChannelInfo>, ty: &str, role: Role, warnings: &mut Vec<String>| {
@@ -199,7 +199,7 @@ pub fn replay(
             }
         };
     role_for(
-        terrain,
+        terrain_any,
         TerrainClass::ros_type(),
         Role::Terrain,
         &mut warnings,
@@ -319,7 +319,7 @@ pub fn replay(
     let mut table_sim = Some((table.clone(), sim));
     while let Some(m) = reader.next_message()? {
         read += 1;
-        if read % 4096 == 0 {
+        if read.is_multiple_of(4096) {
             bar.set_position(read);
             if let Some(s) = bag_start {
                 bar.set_message(format!(

@@ -321,7 +321,7 @@ impl Terrain {
         let mut soils: Vec<Soil> = Vec::new();
         let mut segs = Vec::with_capacity(segments.len());
         for (start, end, soil) in segments {
-            if !(end > start) {
+            if end.partial_cmp(&start) != Some(std::cmp::Ordering::Greater) {
                 return Err(bad(format!("soil segment [{start}, {end}] is empty")));
             }
             if let Some(&(_, prev_end, _)) = segs.last() {

@@ -386,7 +386,10 @@ impl Engine {
         } else {
             None
         };
-        if self.plant_steps % ((0.1 / dt).round().max(1.0) as u64) == 0 {
+        if self
+            .plant_steps
+            .is_multiple_of((0.1 / dt).round().max(1.0) as u64)
+        {
             self.progress.push_back((t, st.pivot_b_m[0]));
             while self
                 .progress

@@ -22,7 +22,7 @@ impl Trace {
     }
 
     pub fn push(&mut self, x: f64, y: f64) {
-        if self.seen % self.stride == 0 {
+        if self.seen.is_multiple_of(self.stride) {
             self.points.push((x, y));
             if self.points.len() >= self.capacity {
                 let mut i = 0;
