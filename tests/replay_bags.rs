@@ -234,3 +234,41 @@ fn remap_and_window() {
     assert_eq!(r["terrain_messages"].as_u64(), Some(31));
     assert!((r["simulated_s"].as_f64().unwrap() - 3.0).abs() < 1e-9);
 }
+
+/// Replaying our own output with the simulated topics remapped as the recorded ones
+/// reproduces it exactly: same decisions, same duties, same wheel speeds (an end-to-end
+/// check of the comparison and of determinism across bags).
+#[test]
+fn replaying_the_replay_reproduces_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = make_bag(dir.path());
+    let first = dir.path().join("first.mcap");
+    replay(&bag, &first, &dir.path().join("r1.json"), &dir.path().join("p1"));
+    let out = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(ROOT)
+        .args(["replay", first.to_str().unwrap(), "--json", "--prefix", "/again"])
+        .args(["--remap", "wheel_state:=/replay/wheel_state"])
+        .args(["--remap", "wheel_reconfig:=/replay/wheel_reconfig"])
+        .args(["--remap", "pwm_setpoint:=/replay/pwm_setpoint"])
+        .args(["--out", dir.path().join("second.mcap").to_str().unwrap()])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let r: Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(r["wheel_state_source"], "recorded");
+    let rec = &r["recorded"];
+    assert_eq!(rec["wheel_reconfig"]["recorded_messages"].as_u64(), Some(2));
+    assert_eq!(rec["wheel_reconfig"]["decisions_differing"].as_u64(), Some(0));
+    assert_eq!(rec["pwm_setpoint"]["recorded_messages"].as_u64(), Some(601));
+    assert_eq!(rec["pwm_setpoint"]["max_abs_duty_difference_pct"].as_f64(), Some(0.0));
+    let ws = &rec["wheel_state"];
+    assert_eq!(ws["recorded_messages"].as_u64(), Some(1501));
+    assert!(ws["compared_values"].as_u64().unwrap() >= 1500 * 6);
+    assert_eq!(ws["max_abs_angular_velocity_difference_rad_s"].as_f64(), Some(0.0));
+    assert_eq!(ws["max_abs_radius_difference_m"].as_f64(), Some(0.0));
+    let r1: Value = serde_json::from_slice(&std::fs::read(dir.path().join("r1.json")).unwrap()).unwrap();
+    assert_eq!(r["energy_j"], r1["energy_j"]);
+}

@@ -378,7 +378,7 @@ pub fn replay(
                 Err(err) => bad(err, rep),
             },
             Role::Pwm => match m.decode::<PwmSetpoint>() {
-                Ok(msg) => e.on_recorded_pwm(&msg, topic),
+                Ok(msg) => e.on_recorded_pwm(m.log_time_ns, &msg, topic),
                 Err(err) => bad(err, rep),
             },
             Role::None => {}

@@ -246,6 +246,15 @@ pub struct Engine {
     rec_ws: Option<(WheelStateComparison, Rms, Rms)>,
     warnings: Vec<String>,
     plots: Plots,
+    /// Recorded messages waiting for the events at their time.
+    pending: VecDeque<(u64, Recorded)>,
+}
+
+/// A recorded message to compare with the replay, and its topic.
+enum Recorded {
+    WheelState(Box<WheelState>, String),
+    Reconfig(Box<WheelReconfig>, String),
+    Pwm(Box<PwmSetpoint>, String),
 }
 
 /// What a finished replay produced.
@@ -307,6 +316,7 @@ impl Engine {
             rec_ws: None,
             warnings: Vec::new(),
             plots: Plots::new(),
+            pending: VecDeque::new(),
             cfg,
         })
     }
@@ -323,8 +333,10 @@ impl Engine {
         }
     }
 
-    /// Runs every event due up to and including `t_ns`, in time order (ties: plant step,
-    /// then wheel_state, plant_state, tick).
+    /// Runs every event due before `t_ns`, in time order (ties: plant step, then
+    /// wheel_state, plant_state, tick); inputs at `t_ns` come next, then the events at
+    /// `t_ns`. Recorded messages are compared with the replay once every event at their
+    /// time has run.
     pub fn advance_to(&mut self, t_ns: u64, out: &mut dyn Emit) -> Result<()> {
         loop {
             let step = self.next_step_ns();
@@ -332,7 +344,8 @@ impl Engine {
                 .min(self.next_ws_ns)
                 .min(self.next_ps_ns)
                 .min(self.next_tick_ns);
-            if next > t_ns || next == u64::MAX {
+            self.flush_pending(next.min(t_ns));
+            if next >= t_ns || next == u64::MAX {
                 break;
             }
             self.now_ns = next;
@@ -352,6 +365,20 @@ impl Engine {
         }
         self.now_ns = self.now_ns.max(t_ns);
         Ok(())
+    }
+
+    /// Compares the recorded messages stamped before `before_ns`.
+    fn flush_pending(&mut self, before_ns: u64) {
+        while self.pending.front().is_some_and(|p| p.0 < before_ns) {
+            let Some((t, p)) = self.pending.pop_front() else {
+                break;
+            };
+            match p {
+                Recorded::WheelState(m, topic) => self.compare_wheel_state(&m, &topic),
+                Recorded::Reconfig(m, topic) => self.compare_reconfig(t, &m, &topic),
+                Recorded::Pwm(m, topic) => self.compare_pwm(&m, &topic),
+            }
+        }
     }
 
     fn step_plant(&mut self) -> Result<()> {
@@ -752,6 +779,18 @@ impl Engine {
                 self.initial_radius_m = *r;
             }
         }
+        self.pending.push_back((
+            t_ns,
+            Recorded::WheelState(Box::new(msg.clone()), topic.to_string()),
+        ));
+        if self.cfg.use_recorded_wheel_state {
+            let s = self.controller.on_wheel_state(t_ns, msg);
+            self.handle(s, out)?;
+        }
+        Ok(())
+    }
+
+    fn compare_wheel_state(&mut self, msg: &WheelState, topic: &str) {
         let sim = self.simulated_wheel_state();
         let (cmp, om, rad) = self.rec_ws.get_or_insert_with(|| {
             (
@@ -781,15 +820,17 @@ impl Engine {
                 }
             }
         }
-        if self.cfg.use_recorded_wheel_state {
-            let s = self.controller.on_wheel_state(t_ns, msg);
-            self.handle(s, out)?;
-        }
-        Ok(())
     }
 
     /// A recorded wheel_reconfig, compared with the replay's commanded decision.
     pub fn on_recorded_reconfig(&mut self, t_ns: u64, msg: &WheelReconfig, topic: &str) {
+        self.pending.push_back((
+            t_ns,
+            Recorded::Reconfig(Box::new(msg.clone()), topic.to_string()),
+        ));
+    }
+
+    fn compare_reconfig(&mut self, t_ns: u64, msg: &WheelReconfig, topic: &str) {
         let t = self.secs(t_ns);
         let commanded = self.commanded;
         let cmp = self.rec_reconfig.get_or_insert_with(|| ReconfigComparison {
@@ -817,7 +858,14 @@ impl Engine {
     }
 
     /// A recorded pwm_setpoint, compared wheel by wheel with the replay's latest one.
-    pub fn on_recorded_pwm(&mut self, msg: &PwmSetpoint, topic: &str) {
+    pub fn on_recorded_pwm(&mut self, t_ns: u64, msg: &PwmSetpoint, topic: &str) {
+        self.pending.push_back((
+            t_ns,
+            Recorded::Pwm(Box::new(msg.clone()), topic.to_string()),
+        ));
+    }
+
+    fn compare_pwm(&mut self, msg: &PwmSetpoint, topic: &str) {
         let last = self.last_pwm.clone();
         let (cmp, rms) = self.rec_pwm.get_or_insert_with(|| {
             (
@@ -844,7 +892,8 @@ impl Engine {
 
     /// Finishes at `end_ns` (events up to it are run) and builds the report.
     pub fn finish(mut self, end_ns: u64, out: &mut dyn Emit) -> Result<Finished> {
-        self.advance_to(end_ns, out)?;
+        self.advance_to(end_ns.saturating_add(1), out)?;
+        self.flush_pending(u64::MAX);
         if let Some((since, why)) = self.stuck_open.take() {
             let t = self.secs(self.now_ns);
             self.close_stuck(since, t, why);
