@@ -243,11 +243,22 @@ fn replaying_the_replay_reproduces_it() {
     let dir = tempfile::tempdir().unwrap();
     let bag = make_bag(dir.path());
     let first = dir.path().join("first.mcap");
-    replay(&bag, &first, &dir.path().join("r1.json"), &dir.path().join("p1"));
+    replay(
+        &bag,
+        &first,
+        &dir.path().join("r1.json"),
+        &dir.path().join("p1"),
+    );
     let out = Command::cargo_bin("wheel-reconfig")
         .unwrap()
         .current_dir(ROOT)
-        .args(["replay", first.to_str().unwrap(), "--json", "--prefix", "/again"])
+        .args([
+            "replay",
+            first.to_str().unwrap(),
+            "--json",
+            "--prefix",
+            "/again",
+        ])
         .args(["--remap", "wheel_state:=/replay/wheel_state"])
         .args(["--remap", "wheel_reconfig:=/replay/wheel_reconfig"])
         .args(["--remap", "pwm_setpoint:=/replay/pwm_setpoint"])
@@ -261,14 +272,82 @@ fn replaying_the_replay_reproduces_it() {
     assert_eq!(r["wheel_state_source"], "recorded");
     let rec = &r["recorded"];
     assert_eq!(rec["wheel_reconfig"]["recorded_messages"].as_u64(), Some(2));
-    assert_eq!(rec["wheel_reconfig"]["decisions_differing"].as_u64(), Some(0));
+    assert_eq!(
+        rec["wheel_reconfig"]["decisions_differing"].as_u64(),
+        Some(0)
+    );
     assert_eq!(rec["pwm_setpoint"]["recorded_messages"].as_u64(), Some(601));
-    assert_eq!(rec["pwm_setpoint"]["max_abs_duty_difference_pct"].as_f64(), Some(0.0));
+    assert_eq!(
+        rec["pwm_setpoint"]["max_abs_duty_difference_pct"].as_f64(),
+        Some(0.0)
+    );
     let ws = &rec["wheel_state"];
     assert_eq!(ws["recorded_messages"].as_u64(), Some(1501));
     assert!(ws["compared_values"].as_u64().unwrap() >= 1500 * 6);
-    assert_eq!(ws["max_abs_angular_velocity_difference_rad_s"].as_f64(), Some(0.0));
+    assert_eq!(
+        ws["max_abs_angular_velocity_difference_rad_s"].as_f64(),
+        Some(0.0)
+    );
     assert_eq!(ws["max_abs_radius_difference_m"].as_f64(), Some(0.0));
-    let r1: Value = serde_json::from_slice(&std::fs::read(dir.path().join("r1.json")).unwrap()).unwrap();
+    let r1: Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("r1.json")).unwrap()).unwrap();
     assert_eq!(r["energy_j"], r1["energy_j"]);
+}
+
+/// The README's main-job command on the shipped sample bags with the shipped table.
+#[test]
+fn shipped_sample_folder_replays() {
+    let out = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(ROOT)
+        .args(["replay", "bags/", "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let s: Value = serde_json::from_slice(&out).unwrap();
+    let dirs = std::fs::read_dir(format!("{ROOT}/bags"))
+        .unwrap()
+        .flatten()
+        .filter(|e| e.path().join("metadata.yaml").exists())
+        .count();
+    assert_eq!(s["bags"].as_u64(), Some(dirs as u64));
+    assert_eq!(s["failed"].as_u64(), Some(0));
+    let reports = s["reports"].as_array().unwrap();
+    let slope = reports
+        .iter()
+        .find(|r| r["bag"].as_str().unwrap().ends_with("soil_and_slope"))
+        .unwrap();
+    let last = slope["reconfigurations"]
+        .as_array()
+        .unwrap()
+        .last()
+        .unwrap()
+        .clone();
+    assert!(
+        (last["to_radius_m"].as_f64().unwrap()
+            - table_winner("mars_simulant", "slope", Some(10.0)))
+        .abs()
+            < 1e-9
+    );
+    // The low-confidence label in bump_and_flicker causes no reconfiguration.
+    let flicker = reports
+        .iter()
+        .find(|r| r["bag"].as_str().unwrap().ends_with("bump_and_flicker"))
+        .unwrap();
+    assert!(
+        flicker["controller"]["terrain_low_confidence"]
+            .as_u64()
+            .unwrap()
+            >= 10
+    );
+    assert!(flicker["reconfigurations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|r| !r["terrain_key"]
+            .as_str()
+            .unwrap()
+            .starts_with("mars_simulant")));
 }

@@ -6,7 +6,8 @@
 //! that soil and a straight incline at `slope_deg`, starting at the current ground height
 //! (the profile stays continuous); an `obstacle_height_m` > 0 adds one half-sine bump of that
 //! height and [`BUMP_LENGTH_M`] long, starting [`BUMP_LEAD_M`] ahead of the front wheel's
-//! contact, on top of the incline. Behind the rover the ground is kept for
+//! contact, on top of the incline. A bump already laid stays: a change that arrives while
+//! the rover has not yet passed it starts where the bump ends. Behind the rover the ground is kept for
 //! [`KEEP_BEHIND_M`] and dropped beyond, so memory does not grow with the drive.
 
 use crate::error::Result;
@@ -38,6 +39,8 @@ pub struct Ground {
     vertices: Vec<[f64; 2]>,
     segments: Vec<(f64, f64, Soil)>,
     last: GroundSpec,
+    /// End of the last bump laid; later changes start no earlier.
+    bump_end_m: f64,
 }
 
 impl Ground {
@@ -49,6 +52,7 @@ impl Ground {
             vertices: vec![[start, 0.0], [front_x, 0.0]],
             segments: vec![(start, front_x, spec.soil.clone())],
             last: spec.clone(),
+            bump_end_m: f64::NEG_INFINITY,
         };
         g.lay(front_x, &spec);
         g
@@ -79,7 +83,7 @@ impl Ground {
         if *spec == self.last {
             return false;
         }
-        self.lay(front_x, spec);
+        self.lay(front_x.max(self.bump_end_m), spec);
         self.last = spec.clone();
         self.prune(rear_x - KEEP_BEHIND_M);
         true
@@ -101,6 +105,7 @@ impl Ground {
                     spec.obstacle_height_m * (std::f64::consts::PI * u / BUMP_LENGTH_M).sin();
                 self.vertices.push([xb + u, line(xb + u) + bump]);
             }
+            self.bump_end_m = xb + BUMP_LENGTH_M;
         }
         let end = x0 + HORIZON_M;
         self.vertices.push([end, line(end)]);
