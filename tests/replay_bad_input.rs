@@ -149,3 +149,72 @@ fn empty_bag_and_foreign_schema_are_warnings() {
     );
     assert_eq!(r["terrain_topic_found"], false);
 }
+
+/// A non-ROS channel (JSON, no schema) next to a good terrain channel: warned about and
+/// skipped, while the terrain channel is replayed and passed through.
+#[test]
+fn non_ros_channel_is_skipped_with_a_warning() {
+    use std::collections::BTreeMap;
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("mixed.mcap");
+    let mut w = mcap::WriteOptions::new()
+        .profile("ros2")
+        .create(std::io::BufWriter::new(
+            std::fs::File::create(&bag).unwrap(),
+        ))
+        .unwrap();
+    let json = w
+        .add_channel(0, "/json_log", "json", &BTreeMap::new())
+        .unwrap();
+    let schema = w
+        .add_schema(
+            TerrainClass::ros_type(),
+            "ros2msg",
+            TerrainClass::schema_text().as_bytes(),
+        )
+        .unwrap();
+    let tc = w
+        .add_channel(schema, "/terrain_class", "cdr", &BTreeMap::new())
+        .unwrap();
+    for i in 0..30u64 {
+        let ns = 1_000_000_000 + i * 100_000_000;
+        let header = |ch: u16| mcap::records::MessageHeader {
+            channel_id: ch,
+            sequence: i as u32,
+            log_time: ns,
+            publish_time: ns,
+        };
+        w.write_to_known_channel(&header(json), br#"{"a":1}"#)
+            .unwrap();
+        let m = TerrainClass {
+            header: Header::at(ns, "base_link"),
+            soil: "dry_sand".into(),
+            confidence: 0.9,
+            ..Default::default()
+        };
+        let data = wheel_reconfig::msgs::encode_payload(&m).unwrap();
+        w.write_to_known_channel(&header(tc), &data).unwrap();
+    }
+    w.finish().unwrap();
+    drop(w);
+    let out = dir.path().join("out.mcap");
+    let o = run(&bag, &out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let r: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let ch = |t: &str| {
+        r["channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["topic"] == t)
+            .unwrap()
+            .clone()
+    };
+    let j = ch("/json_log");
+    assert_eq!(j["passed_through"], false);
+    assert_eq!(j["messages"].as_u64(), Some(30));
+    assert!(j["warning"].as_str().unwrap().contains("skipped"), "{j}");
+    assert_eq!(ch("/terrain_class")["passed_through"], true);
+    assert_eq!(r["terrain_messages"].as_u64(), Some(30));
+    assert_eq!(r["reconfiguration_count"].as_u64(), Some(1));
+}

@@ -351,3 +351,61 @@ fn shipped_sample_folder_replays() {
             .unwrap()
             .starts_with("mars_simulant")));
 }
+
+/// `--params-file` (ROS 2 parameter YAML) reaches the controller: a 3 s dwell moves the
+/// second reconfiguration to the change + 3 s; a bad value names the key and its line.
+#[test]
+fn params_file_sets_the_dwell_and_bad_values_name_the_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = make_bag(dir.path());
+    let params = dir.path().join("node.yaml");
+    std::fs::write(
+        &params,
+        "wheel_reconfig:\n  ros__parameters:\n    dwell_time_s: 3.0\n    pwm_rate_hz: 20.0\n    pi:\n      kp: 4.0\n",
+    )
+    .unwrap();
+    let out = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(ROOT)
+        .args([
+            "replay",
+            bag.to_str().unwrap(),
+            "--json",
+            "--params-file",
+            params.to_str().unwrap(),
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let r: Value = serde_json::from_slice(&out).unwrap();
+    let t = r["reconfigurations"][1]["time_s"].as_f64().unwrap();
+    assert!(
+        (CHANGE_S + 3.0 - 1e-9..=CHANGE_S + 3.15).contains(&t),
+        "second reconfiguration at {t}"
+    );
+
+    std::fs::write(
+        &params,
+        "wheel_reconfig:\n  ros__parameters:\n    hysteresis: 0.1\n    dwell_time_s: -2.0\n",
+    )
+    .unwrap();
+    let o = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(ROOT)
+        .args([
+            "replay",
+            bag.to_str().unwrap(),
+            "--params-file",
+            params.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("dwell_time_s") && err.contains("node.yaml"),
+        "{err}"
+    );
+}

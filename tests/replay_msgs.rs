@@ -80,4 +80,15 @@ fn plant_state_matches_rosbags_byte_for_byte() {
     let cmake = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/msg/CMakeLists.txt"))
         .unwrap();
     assert!(cmake.contains("\"msg/PlantState.msg\""));
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/msg/msg/PlantState.msg"
+    ))
+    .unwrap();
+    let first = text
+        .lines()
+        .map(|l| l.split('#').next().unwrap().trim())
+        .find(|l| !l.is_empty())
+        .unwrap();
+    assert_eq!(first, "std_msgs/Header header");
 }

@@ -400,8 +400,9 @@ fn write_plots(dir: &Path, p: &Plots) -> anyhow::Result<()> {
 }
 
 /// Reads controller parameters from a ROS 2 parameter file: the first node's
-/// `ros__parameters` mapping (nested keys like `pi: {kp: …}` or dotted `pi.kp`); an unknown
-/// key is an error naming it and its line.
+/// `ros__parameters` mapping (nested keys like `pi: {kp: …}` or dotted `pi.kp`). A bad value
+/// is an error naming the key and its line; keys that are not controller parameters (the
+/// node's QoS, rates, topics) are ignored with a warning on stderr.
 pub fn load_params(path: &Path) -> anyhow::Result<ControllerParams> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
@@ -465,8 +466,9 @@ pub fn load_params(path: &Path) -> anyhow::Result<ControllerParams> {
             "pi.kp" => p.pi.kp = num()?,
             "pi.ki" => p.pi.ki = num()?,
             "pi.trim_limit_pct" => p.pi.trim_limit_pct = num()?,
-            _ => anyhow::bail!(
-                "{}: unknown controller parameter '{key}'{line}",
+            // The node's own keys (QoS, rates, topics) are not controller parameters.
+            _ => eprintln!(
+                "warning: {}: parameter '{key}'{line} is not a controller parameter; ignored by replay",
                 path.display()
             ),
         }
