@@ -409,3 +409,49 @@ fn params_file_sets_the_dwell_and_bad_values_name_the_key() {
         "{err}"
     );
 }
+
+/// A 40° dry-sand slope (outside the table; every on-demand candidate gets stuck): the
+/// replay says so (stuck events / plant stopped, fallback), exits 0 and still writes a
+/// complete bag with every recorded message passed through.
+#[test]
+fn impossible_slope_is_reported_not_fatal() {
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("steep");
+    py(
+        "make_terrain_bag.py",
+        &[
+            bag.to_str().unwrap(),
+            r#"[{"until_s":3,"soil":"dry_sand"},{"until_s":30,"soil":"dry_sand","slope_deg":40}]"#,
+        ],
+    );
+    let out = dir.path().join("o.mcap");
+    let r = replay(
+        &bag,
+        &out,
+        &dir.path().join("r.json"),
+        &dir.path().join("p"),
+    );
+    assert!(
+        !r["stuck_events"].as_array().unwrap().is_empty(),
+        "{}",
+        r["stuck_events"]
+    );
+    assert_eq!(
+        r["controller"]["simulations_requested"].as_u64(),
+        Some(1),
+        "asked once, not in a loop"
+    );
+    assert!(r["controller"]["fallbacks"].as_u64().unwrap() > 0);
+    let d: Value =
+        serde_json::from_slice(&py("replay_check.py", &[out.to_str().unwrap()])).unwrap();
+    assert_eq!(d["rosbags"]["/terrain_class"].as_u64(), Some(301));
+    assert_eq!(d["rosbags"]["/replay/pwm_setpoint"].as_u64(), Some(601));
+    if let Some(t) = r["plant_stopped_at_s"].as_f64() {
+        // No plant output after the plant stopped.
+        let t0 = d["t0"].as_u64().unwrap();
+        let last = d["plant_state"].as_array().unwrap().last().unwrap()["t"]
+            .as_u64()
+            .unwrap();
+        assert!((last - t0) as f64 * 1e-9 <= t + 1e-9);
+    }
+}

@@ -448,6 +448,8 @@ fn empty_report() -> ReplayReport {
         reconfigurations: Vec::new(),
         time_per_configuration: Vec::new(),
         actuator_moving_s: 0.0,
+        plant_stopped_at_s: None,
+        plant_stopped_reason: None,
         stuck_events: Vec::new(),
         controller: Default::default(),
         recorded: Default::default(),

@@ -20,7 +20,7 @@ pub mod ground;
 pub mod report;
 pub mod trace;
 
-use std::collections::{BTreeMap, VecDeque};
+use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::sync::Arc;
 
 use crate::control::{Controller, ControllerParams, Request, SimOutcome, Step};
@@ -31,13 +31,15 @@ use crate::msgs::{
 };
 use crate::physics::Soil;
 use crate::plant::{ActuatorStatus, Drive, Plant, RoverConfig, Setup, Start};
-use crate::table::{CandidateSimulator, OnDemand, Table};
+use crate::table::{CandidateSimulator, OnDemand, OnDemandKey, Table, TerrainKind};
 use ground::{Ground, GroundSpec};
 use report::*;
 use trace::Trace;
 
 /// Points kept per plot series.
 const PLOT_POINTS: usize = 4000;
+/// Most on-demand answers remembered.
+const MEMO_SIZE: usize = 256;
 /// Most reconfigurations listed in the report.
 const MAX_LISTED: usize = 10_000;
 /// Stuck: slip threshold and window (as the plant's own run metric).
@@ -248,6 +250,10 @@ pub struct Engine {
     plots: Plots,
     /// Recorded messages waiting for the events at their time.
     pending: VecDeque<(u64, Recorded)>,
+    /// When and why the plant stopped (tip-over, divergence).
+    plant_stopped: Option<(f64, String)>,
+    /// On-demand answers given so far (bounded).
+    sim_memo: HashMap<OnDemandKey, SimOutcome>,
 }
 
 /// A recorded message to compare with the replay, and its topic.
@@ -317,6 +323,8 @@ impl Engine {
             warnings: Vec::new(),
             plots: Plots::new(),
             pending: VecDeque::new(),
+            plant_stopped: None,
+            sim_memo: HashMap::new(),
             cfg,
         })
     }
@@ -326,7 +334,7 @@ impl Engine {
     }
 
     fn next_step_ns(&self) -> u64 {
-        if self.plant.is_some() {
+        if self.plant.is_some() && self.plant_stopped.is_none() {
             self.plant_start_ns + (self.plant_steps + 1) * self.dt_ns
         } else {
             u64::MAX
@@ -386,7 +394,19 @@ impl Engine {
         let Some(plant) = self.plant.as_mut() else {
             return Ok(());
         };
-        let st = plant.step()?.clone();
+        let st = match plant.step() {
+            Ok(st) => st.clone(),
+            Err(e) => {
+                // The plant cannot go on (tip-over, divergence): the replay goes on without it
+                // and the report says where and why.
+                let why = e.to_string();
+                self.close_stuck(t, t, format!("plant stopped: {why}"));
+                self.plant_stopped = Some((t, why));
+                self.next_ws_ns = u64::MAX;
+                self.next_ps_ns = u64::MAX;
+                return Ok(());
+            }
+        };
         self.plant_steps += 1;
         let dt = self.cfg.dt_s;
         if st.actuator == ActuatorStatus::Moving {
@@ -511,7 +531,7 @@ impl Engine {
         let w = &st.wheels;
         let msg = PlantStateMsg {
             header: Header::at(self.now_ns, self.cfg.params.frame_id.clone()),
-            time_s: st.time_s,
+            time_s: plant.time_s(),
             pivot_b_x_m: st.pivot_b_m[0],
             pivot_b_y_m: st.pivot_b_m[1],
             cg_x_m: st.cg_m[0],
@@ -586,22 +606,40 @@ impl Engine {
             }
             for req in step.requests {
                 let Request::Simulate { key, soil, terrain } = req;
-                let t = &self.table;
-                let outcome = match OnDemand::decide(
-                    self.sim.as_ref(),
-                    &t.grid,
-                    &t.candidates,
-                    &soil,
-                    terrain,
-                    &|| false,
-                ) {
-                    Ok(cell) => SimOutcome::Done(cell),
-                    Err(e) => SimOutcome::Failed(e.to_string()),
-                };
+                let outcome = self.simulate(&key, &soil, terrain);
                 queue.push_back(self.controller.on_simulated(self.now_ns, &key, outcome));
             }
         }
         Ok(())
+    }
+
+    /// Runs an on-demand request synchronously (memoised: same key, same answer). A cell in
+    /// which every candidate gets stuck is answered as a failure, so the controller falls
+    /// back to the nearest table entry instead of asking again.
+    fn simulate(&mut self, key: &OnDemandKey, soil: &Soil, terrain: TerrainKind) -> SimOutcome {
+        if let Some(o) = self.sim_memo.get(key) {
+            return o.clone();
+        }
+        let t = &self.table;
+        let outcome = match OnDemand::decide(
+            self.sim.as_ref(),
+            &t.grid,
+            &t.candidates,
+            soil,
+            terrain,
+            &|| false,
+        ) {
+            Ok(cell) if cell.winner.is_none() => {
+                SimOutcome::Failed(format!("{}: every candidate gets stuck", cell.key()))
+            }
+            Ok(cell) => SimOutcome::Done(cell),
+            Err(e) => SimOutcome::Failed(e.to_string()),
+        };
+        if self.sim_memo.len() >= MEMO_SIZE {
+            self.sim_memo.clear();
+        }
+        self.sim_memo.insert(key.clone(), outcome.clone());
+        outcome
     }
 
     fn on_reconfig(&mut self, rc: &WheelReconfig) {
@@ -961,6 +999,8 @@ impl Engine {
                 })
                 .collect(),
             actuator_moving_s: self.moving_s,
+            plant_stopped_at_s: self.plant_stopped.as_ref().map(|p| p.0),
+            plant_stopped_reason: self.plant_stopped.map(|p| p.1),
             stuck_events: self.stuck,
             controller: ControllerReport {
                 terrain_accepted: stats.terrain_accepted,

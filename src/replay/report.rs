@@ -155,6 +155,11 @@ pub struct ReplayReport {
     pub time_per_configuration: Vec<ConfigurationTime>,
     /// Time the actuator spent moving, s.
     pub actuator_moving_s: f64,
+    /// When the plant could not go on (tip-over, divergence), seconds from the bag start;
+    /// the controller and the pass-through continue without it.
+    pub plant_stopped_at_s: Option<f64>,
+    pub plant_stopped_reason: Option<String>,
+    /// Stuck periods, and the plant stopping (zero-length event).
     pub stuck_events: Vec<StuckEvent>,
     pub controller: ControllerReport,
     pub recorded: RecordedComparison,
