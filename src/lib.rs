@@ -18,4 +18,5 @@ pub mod cli;
 pub mod control;
 pub mod plot;
 pub mod replay;
+pub mod ros;
 pub mod table;

@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 pub mod bag;
+pub mod node;
 pub mod optimize;
 pub mod output;
 pub mod replay;
@@ -40,6 +41,8 @@ pub enum Command {
     Bag(bag::Command),
     /// Replay recorded bags through the controller and the full plant model.
     Replay(Box<replay::Args>),
+    /// The onboard ROS 2 node (`--ros-args` as in ROS 2; `--check` resolves and exits).
+    Node(node::Args),
 }
 
 /// Runs the command line and maps errors to exit codes (1: bad input or failed run).
@@ -53,6 +56,7 @@ pub fn main() -> ExitCode {
         Command::Simulate(a) => simulate::run(a),
         Command::Bag(c) => bag::run(c),
         Command::Replay(a) => replay::run(a),
+        Command::Node(a) => node::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
