@@ -441,7 +441,7 @@ fn impossible_slope_is_reported_not_fatal() {
         Some(1),
         "asked once, not in a loop"
     );
-    assert!(r["controller"]["fallbacks"].as_u64().unwrap() > 0);
+    assert_eq!(r["controller"]["simulations_failed"].as_u64(), Some(1));
     let d: Value =
         serde_json::from_slice(&py("replay_check.py", &[out.to_str().unwrap()])).unwrap();
     assert_eq!(d["rosbags"]["/terrain_class"].as_u64(), Some(301));

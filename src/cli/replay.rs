@@ -14,7 +14,6 @@ use serde::Serialize;
 
 use super::output::{print_json, print_table};
 use crate::bag::replay::{replay, ReplayOptions, Topics};
-use crate::control::{ControllerParams, StaleAction};
 use crate::plant::RoverConfig;
 use crate::plot::{line_chart, panels, Panel, Series};
 use crate::replay::report::ReplayReport;
@@ -32,8 +31,8 @@ pub struct Args {
     /// Rover configuration (default: the built-in `config/rover.yaml`).
     #[arg(long)]
     pub rover: Option<PathBuf>,
-    /// Controller parameters as a ROS 2 parameter file (`node: ros__parameters: …`);
-    /// default `config/node.yaml` when it exists, else the built-in defaults.
+    /// Controller parameters as the node's ROS 2 parameter file (read by the node's own
+    /// loader); default `config/node.yaml` when it exists, else the built-in defaults.
     #[arg(long)]
     pub params_file: Option<PathBuf>,
     /// Topic remap FROM:=TO, e.g. `/terrain_class:=/rover/terrain_class` (repeatable).
@@ -58,9 +57,9 @@ pub struct Args {
     /// stability on every soil of the ground).
     #[arg(long, default_value_t = 0.005)]
     pub dt: f64,
-    /// Controller tick (pwm_setpoint) rate, Hz.
-    #[arg(long, default_value_t = 20.0)]
-    pub tick_hz: f64,
+    /// Controller tick (pwm_setpoint) rate, Hz (default: the node's `pwm_rate_hz`).
+    #[arg(long)]
+    pub tick_hz: Option<f64>,
     /// Simulated wheel_state rate, Hz.
     #[arg(long, default_value_t = 50.0)]
     pub wheel_state_hz: f64,
@@ -101,13 +100,18 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         Some(p) => RoverConfig::from_file(p)?,
         None => RoverConfig::builtin()?,
     };
-    let params = match &a.params_file {
-        Some(p) => load_params(p)?,
-        None if Path::new("config/node.yaml").exists() => {
-            load_params(Path::new("config/node.yaml"))?
-        }
-        None => ControllerParams::default(),
+    // The node's own parameter loader, so replay and node read the same file the same way.
+    let node_file = match &a.params_file {
+        Some(p) => Some(p.clone()),
+        None => Some(PathBuf::from("config/node.yaml")).filter(|p| p.exists()),
     };
+    let node = crate::ros::params::load(
+        &node_file.into_iter().collect::<Vec<_>>(),
+        &crate::ros::params::RosArgs::default(),
+        None,
+    )?;
+    let params = node.controller.clone();
+    let tick_hz = a.tick_hz.unwrap_or(node.pwm_rate_hz);
     let mut topics = Topics::default();
     for r in &a.remap {
         topics.remap(r)?;
@@ -117,7 +121,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
             rover,
             params,
             dt_s: a.dt,
-            tick_hz: a.tick_hz,
+            tick_hz,
             wheel_state_hz: a.wheel_state_hz,
             plant_state_hz: a.plant_state_hz,
             use_recorded_wheel_state: !a.simulated_wheel_state,
@@ -397,100 +401,4 @@ fn write_plots(dir: &Path, p: &Plots) -> anyhow::Result<()> {
         ),
     )?;
     Ok(())
-}
-
-/// Reads controller parameters from a ROS 2 parameter file: the first node's
-/// `ros__parameters` mapping (nested keys like `pi: {kp: …}` or dotted `pi.kp`). A bad value
-/// is an error naming the key and its line; keys that are not controller parameters (the
-/// node's QoS, rates, topics) are ignored with a warning on stderr.
-pub fn load_params(path: &Path) -> anyhow::Result<ControllerParams> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let doc: serde_yaml::Value =
-        serde_yaml::from_str(&text).with_context(|| format!("{}: not YAML", path.display()))?;
-    let params = doc
-        .as_mapping()
-        .and_then(|m| m.values().find_map(|v| v.get("ros__parameters")))
-        .ok_or_else(|| {
-            anyhow::anyhow!("{}: no `NODE: ros__parameters:` mapping", path.display())
-        })?;
-    let mut flat = Vec::new();
-    flatten("", params, &mut flat);
-    let mut p = ControllerParams::default();
-    for (key, v) in flat {
-        let line = text
-            .lines()
-            .position(|l| {
-                l.trim_start()
-                    .starts_with(&format!("{}:", key.rsplit('.').next().unwrap_or(&key)))
-            })
-            .map_or(String::new(), |i| format!(" (line {})", i + 1));
-        let bad = || anyhow::anyhow!("{}: parameter {key}{line}: bad value {v:?}", path.display());
-        let num = || v.as_f64().ok_or_else(bad);
-        match key.as_str() {
-            "wheel_names" => {
-                p.wheel_names = v
-                    .as_sequence()
-                    .ok_or_else(bad)?
-                    .iter()
-                    .map(|s| s.as_str().map(str::to_string).ok_or_else(bad))
-                    .collect::<anyhow::Result<_>>()?
-            }
-            "confidence_threshold" => p.confidence_threshold = num()?,
-            "dwell_time_s" => p.dwell_time_s = num()?,
-            "hysteresis" => p.hysteresis = num()?,
-            "terrain_timeout_s" => p.terrain_timeout_s = num()?,
-            "wheel_state_timeout_s" => p.wheel_state_timeout_s = num()?,
-            "stale_action" => {
-                p.stale_action =
-                    v.as_str()
-                        .ok_or_else(bad)?
-                        .parse::<StaleAction>()
-                        .map_err(|e| {
-                            anyhow::anyhow!("{}: parameter {key}{line}: {e}", path.display())
-                        })?
-            }
-            "target_speed_m_s" => p.target_speed_m_s = num()?,
-            "wheel_load_n" => p.wheel_load_n = num()?,
-            "radius_tolerance_m" => p.radius_tolerance_m = num()?,
-            "retry_s" => p.retry_s = num()?,
-            "on_demand" => p.on_demand = v.as_bool().ok_or_else(bad)?,
-            "cache_size" => {
-                p.cache_size = v
-                    .as_u64()
-                    .and_then(|n| usize::try_from(n).ok())
-                    .ok_or_else(bad)?
-            }
-            "frame_id" => p.frame_id = v.as_str().ok_or_else(bad)?.to_string(),
-            "pi.enabled" => p.pi.enabled = v.as_bool().ok_or_else(bad)?,
-            "pi.kp" => p.pi.kp = num()?,
-            "pi.ki" => p.pi.ki = num()?,
-            "pi.trim_limit_pct" => p.pi.trim_limit_pct = num()?,
-            // The node's own keys (QoS, rates, topics) are not controller parameters.
-            _ => eprintln!(
-                "warning: {}: parameter '{key}'{line} is not a controller parameter; ignored by replay",
-                path.display()
-            ),
-        }
-    }
-    p.validate()
-        .with_context(|| format!("{}", path.display()))?;
-    Ok(p)
-}
-
-fn flatten(prefix: &str, v: &serde_yaml::Value, out: &mut Vec<(String, serde_yaml::Value)>) {
-    match v.as_mapping() {
-        Some(m) => {
-            for (k, v) in m {
-                let k = k.as_str().unwrap_or_default();
-                let key = if prefix.is_empty() {
-                    k.to_string()
-                } else {
-                    format!("{prefix}.{k}")
-                };
-                flatten(&key, v, out);
-            }
-        }
-        None => out.push((prefix.to_string(), v.clone())),
-    }
 }
