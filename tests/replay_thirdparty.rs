@@ -76,5 +76,20 @@ fn third_party_bags_report_no_terrain_and_pass_channels_through() {
         let output = counts(out.to_str().unwrap());
         assert_eq!(input, output, "{bag}: channel counts");
         assert!(!input.as_object().unwrap().is_empty());
+        // Byte for byte: payloads, log and publish times, schemas.
+        let o = std::process::Command::new("python3")
+            .arg(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/py/replay_passthrough.py"
+            ))
+            .args([&format!("{BAGS}/{file}"), out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let p: Value = serde_json::from_slice(&o.stdout).unwrap();
+        for (topic, v) in p.as_object().unwrap() {
+            assert_eq!(v["identical"], true, "{bag} {topic}: {v}");
+            assert_eq!(v["schema_same"], true, "{bag} {topic}: {v}");
+        }
     }
 }

@@ -103,10 +103,10 @@ struct Sink {
 }
 
 impl Sink {
-    fn raw(&mut self, topic: &str, t: u64, data: &[u8]) -> Result<bool> {
+    fn raw(&mut self, topic: &str, t: u64, published: u64, data: &[u8]) -> Result<bool> {
         match (self.writer.as_mut(), self.pass.get(topic)) {
             (Some(w), Some(id)) => {
-                w.write_raw(*id, t, data)?;
+                w.write_raw_published(*id, t, published, data)?;
                 self.written += 1;
                 Ok(true)
             }
@@ -345,7 +345,7 @@ pub fn replay(
             e.advance_to(m.log_time_ns, &mut sink)?;
         }
         last_t = Some(m.log_time_ns);
-        sink.raw(&m.topic, m.log_time_ns, &m.data)?;
+        sink.raw(&m.topic, m.log_time_ns, m.publish_time_ns, &m.data)?;
         let topic: &str = &m.topic;
         let role = roles.get(topic).copied().unwrap_or(Role::None);
         let rep = reports.get_mut(topic);
