@@ -4,7 +4,8 @@
 //! must not grow with the bag's length. Also the plant-step halving check on the replay: the
 //! run metrics at `dt` and `dt/2` must agree within 1 %.
 //!
-//! `cargo bench --bench replay` (add `-- --quick` for the 10-minute bag only).
+//! `cargo bench --bench replay` (`-- --quick`: the 10-minute bag only; `-- --minutes N`: also
+//! an N-minute bag).
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -146,9 +147,16 @@ fn main() {
     let quick = args.iter().any(|a| a == "--quick");
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/bench-replay");
     std::fs::create_dir_all(&dir).expect("dir");
-    let lengths: &[u64] = if quick { &[10] } else { &[10, 60] };
+    // `-- --minutes N` adds a bag of N minutes (memory growth check).
+    let extra: Option<u64> = args
+        .iter()
+        .position(|a| a == "--minutes")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|s| s.parse().ok());
+    let mut lengths: Vec<u64> = if quick { vec![10] } else { vec![10, 60] };
+    lengths.extend(extra);
     let mut results = Vec::new();
-    for &min in lengths {
+    for &min in &lengths {
         let bag = dir.join(format!("bench_{min}min.mcap"));
         if !bag.exists() {
             generate(&bag, min);

@@ -8,8 +8,10 @@
 //! every due event up to T in time order: plant steps (`dt_s`), controller ticks
 //! (`tick_hz`, giving `pwm_setpoint`), simulated `wheel_state` (`wheel_state_hz`) and
 //! `plant_state` (`plant_state_hz`). On-demand simulations the controller requests run
-//! synchronously at the time of the request. The plant starts at the first terrain message
-//! whose soil is known, at rest in static equilibrium on that ground ([`ground`]).
+//! synchronously at the time of the request. The plant starts at the first valid terrain
+//! message (confidence at or above the controller's threshold) whose soil is known, at rest
+//! in static equilibrium on that ground ([`ground`]); invalid and low-confidence messages do
+//! not change the ground.
 //!
 //! Wheels: the plant is the thesis's planar one-side model (rear, middle, front). Names
 //! containing `rear`, `middle` or `front` map to those wheels (both sides see the same
@@ -714,7 +716,11 @@ impl Engine {
     }
 
     fn apply_ground(&mut self, msg: &TerrainClass) -> Result<()> {
-        if msg.validate().is_err() {
+        // Invalid or low-confidence messages do not change the ground (as they do not
+        // change the controller's decision).
+        if msg.validate().is_err()
+            || f64::from(msg.confidence) < self.cfg.params.confidence_threshold
+        {
             return Ok(());
         }
         let Some(soil) = ground_soil(msg, &self.table) else {
