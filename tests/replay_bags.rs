@@ -111,6 +111,29 @@ fn rosbags_written_terrain_bag_replays_and_decodes_with_independent_readers() {
     assert!((second["to_radius_m"].as_f64().unwrap() - winner).abs() < 1e-9);
     assert_eq!(second["source"], "table");
 
+    // Time accounting: idle time per size plus actuator motion is the simulated time, and
+    // the motion takes Σ|Δr| / rate with the rate of config/rover.yaml (±1 step per move).
+    let rover: serde_yaml::Value = serde_yaml::from_str(
+        &std::fs::read_to_string(format!("{ROOT}/config/rover.yaml")).unwrap(),
+    )
+    .unwrap();
+    let rate = rover["actuator"]["rate_mps"].as_f64().unwrap();
+    let moved = (0.15 - rc[0]["to_radius_m"].as_f64().unwrap()).abs()
+        + (rc[0]["to_radius_m"].as_f64().unwrap() - winner).abs();
+    let moving = r["actuator_moving_s"].as_f64().unwrap();
+    assert!(
+        (moving - moved / rate).abs() <= 2.0 * 0.005 + 1e-9,
+        "moving {moving} s vs {}",
+        moved / rate
+    );
+    let idle: f64 = r["time_per_configuration"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["time_s"].as_f64().unwrap())
+        .sum();
+    assert!((idle + moving - r["simulated_s"].as_f64().unwrap()).abs() < 1e-6);
+
     // Independent readers agree on topics and counts; closed-form counts of the simulated
     // topics (10 Hz plant state, 50 Hz wheel state, 20 Hz PWM over the 30 s window).
     let d: Value =
@@ -454,4 +477,55 @@ fn impossible_slope_is_reported_not_fatal() {
             .unwrap();
         assert!((last - t0) as f64 * 1e-9 <= t + 1e-9);
     }
+}
+
+/// A label the table does not know, with estimated soil parameters 2 % off the built-in
+/// mars_simulant: the controller takes the nearest table soil, so the decision is that
+/// soil's flat-ground winner from the shipped table; the ground uses the estimate.
+#[test]
+fn estimated_soil_parameters_drive_the_decision() {
+    let soil: serde_yaml::Value = serde_yaml::from_str(
+        &std::fs::read_to_string(format!("{ROOT}/config/soils/mars_simulant.yaml")).unwrap(),
+    )
+    .unwrap();
+    let f = |k: &str| soil[k].as_f64().unwrap() * 1.02;
+    let params = serde_json::json!({
+        "n": f("n"), "kc": f("kc"), "kphi": f("kphi"), "cohesion_pa": f("cohesion_pa"),
+        "friction_angle_deg": f("friction_angle_deg"), "shear_modulus_m": f("shear_modulus_m"),
+        "unit_weight_n_m3": f("unit_weight_n_m3"),
+    });
+    let segs =
+        serde_json::json!([{"until_s": 10, "soil": "unknown", "params": params}]).to_string();
+    let dir = tempfile::tempdir().unwrap();
+    let bag = dir.path().join("estimated");
+    py("make_terrain_bag.py", &[bag.to_str().unwrap(), &segs]);
+    let out = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(ROOT)
+        .args(["replay", bag.to_str().unwrap(), "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let r: Value = serde_json::from_slice(&out).unwrap();
+    let rc = r["reconfigurations"].as_array().unwrap();
+    assert_eq!(rc.len(), 1, "{rc:?}");
+    assert!(
+        rc[0]["terrain_key"]
+            .as_str()
+            .unwrap()
+            .starts_with("mars_simulant"),
+        "{}",
+        rc[0]
+    );
+    assert!(
+        (rc[0]["to_radius_m"].as_f64().unwrap() - table_winner("mars_simulant", "flat", None))
+            .abs()
+            < 1e-9
+    );
+    assert!(
+        r["simulated_s"].as_f64().unwrap() > 9.9,
+        "the plant ran on the estimated soil"
+    );
 }

@@ -4,7 +4,8 @@ replay tests (an independent writer feeding our replay).
 
 usage: make_terrain_bag.py OUT_DIR SEGMENTS_JSON [--rate HZ] [--topic T] [--wheel-state]
 SEGMENTS_JSON: [{"until_s": 6, "soil": "dry_sand", "slope_deg": 0, "obstacle_height_m": 0,
-"confidence": 0.9}, ...]; messages at RATE Hz (default 10) from t = 0 until the last until_s.
+"confidence": 0.9, "params": {"n": 1.1, ...}}, ...] ("params": estimated soil parameters,
+sets has_soil_parameters); messages at RATE Hz (default 10) from t = 0 until the last until_s.
 """
 import argparse
 import json
@@ -51,12 +52,16 @@ def main():
             seg = next((s for s in segments if t < s["until_s"]), segments[-1])
             ns = T0_NS + int(round(t * 1e9))
             hdr = Header(stamp=Time(sec=ns // 10**9, nanosec=ns % 10**9), frame_id="base_link")
-            soil = Soil(header=hdr, n=0.0, kc=0.0, kphi=0.0, cohesion_pa=0.0,
-                        friction_angle_deg=0.0, shear_modulus_m=0.0, unit_weight_n_m3=0.0)
+            p = seg.get("params", {})
+            soil = Soil(header=hdr, n=float(p.get("n", 0.0)), kc=float(p.get("kc", 0.0)),
+                        kphi=float(p.get("kphi", 0.0)), cohesion_pa=float(p.get("cohesion_pa", 0.0)),
+                        friction_angle_deg=float(p.get("friction_angle_deg", 0.0)),
+                        shear_modulus_m=float(p.get("shear_modulus_m", 0.0)),
+                        unit_weight_n_m3=float(p.get("unit_weight_n_m3", 0.0)))
             msg = Terrain(header=hdr, soil=seg["soil"], confidence=float(seg.get("confidence", 0.9)),
                           slope_deg=float(seg.get("slope_deg", 0.0)),
                           obstacle_height_m=float(seg.get("obstacle_height_m", 0.0)),
-                          has_soil_parameters=False, soil_parameters=soil)
+                          has_soil_parameters="params" in seg, soil_parameters=soil)
             w.write(conn, ns, store.serialize_cdr(msg, "wheel_reconfig_msgs/msg/TerrainClass"))
             if i % 10 == 0:
                 w.write(note, ns, store.serialize_cdr(String(data=f"t={t:.1f}"), "std_msgs/msg/String"))
