@@ -230,15 +230,13 @@ pub fn replay(
         sim: None,
         written: 0,
     };
-    let sim_topics: Vec<String> = [
+    let sim_topics: [String; 4] = [
         "wheel_state",
         "wheel_reconfig",
         "pwm_setpoint",
         "plant_state",
     ]
-    .iter()
-    .map(|t| format!("{prefix}/{t}"))
-    .collect();
+    .map(|t| format!("{prefix}/{t}"));
     if let Some(out) = &opts.out {
         let mut w = BagWriter::create(out, WriterOptions::default())?;
         for c in &channels {

@@ -690,9 +690,9 @@ impl Engine {
             }
         }
         let mut duty = p.duty();
-        for k in 0..3 {
-            if n[k] > 0 {
-                duty[k] = sum[k] / f64::from(n[k]);
+        for ((d, s), c) in duty.iter_mut().zip(sum).zip(n) {
+            if c > 0 {
+                *d = s / f64::from(c);
             }
         }
         if let Err(e) = p.set_duty(duty) {
