@@ -17,5 +17,6 @@ pub use error::{Error, Result};
 pub mod cli;
 pub mod control;
 pub mod plot;
+pub mod replay;
 pub mod ros;
 pub mod table;

@@ -9,6 +9,7 @@ pub mod bag;
 pub mod node;
 pub mod optimize;
 pub mod output;
+pub mod replay;
 pub mod simulate;
 pub mod soils;
 pub mod table;
@@ -38,6 +39,8 @@ pub enum Command {
     /// Inspect rosbag2 MCAP bags.
     #[command(subcommand)]
     Bag(bag::Command),
+    /// Replay recorded bags through the controller and the full plant model.
+    Replay(Box<replay::Args>),
     /// The onboard ROS 2 node (`--ros-args` as in ROS 2; `--check` resolves and exits).
     Node(node::Args),
 }
@@ -52,6 +55,7 @@ pub fn main() -> ExitCode {
         Command::Table(c) => table::run(c),
         Command::Simulate(a) => simulate::run(a),
         Command::Bag(c) => bag::run(c),
+        Command::Replay(a) => replay::run(a),
         Command::Node(a) => node::run(a),
     };
     match result {
