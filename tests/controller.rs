@@ -554,3 +554,51 @@ fn stale_wheel_state_stops_at_its_timeout() {
     // Last wheel state at 1.0 s, timeout 0.5 s.
     assert_eq!(first_stop, Some(1500 * MS));
 }
+
+/// A simulated cell in which every candidate gets stuck: the controller holds and does not
+/// ask for the same simulation again (it would loop otherwise).
+#[test]
+fn all_stuck_simulation_holds_without_asking_again() {
+    let mut c = ctl(params());
+    feed(&mut c, 0, 1, &terrain("dry_sand", 0.0, 0.9));
+    let mut m = terrain("", 5.0, 0.9);
+    m.has_soil_parameters = true;
+    m.soil_parameters = far_soil();
+    let s = c.on_terrain(100 * MS, &m);
+    let Some(Request::Simulate {
+        key,
+        terrain: t,
+        soil,
+    }) = s.requests.first().cloned()
+    else {
+        panic!("expected a simulation request: {s:?}");
+    };
+    let mut metrics = common::metrics_for(1, 0.9);
+    for x in &mut metrics {
+        x.stuck = true;
+    }
+    let cell = Cell::new(
+        &soil.name,
+        t,
+        metrics,
+        &common::grid(),
+        &common::candidates(),
+    )
+    .unwrap();
+    assert!(cell.winner.is_none());
+    let after = c.on_simulated(300 * MS, &key, SimOutcome::Done(cell));
+    assert!(after.requests.is_empty(), "{after:?}");
+    let mut requests = 0;
+    for i in 0..20u64 {
+        let step = c.on_terrain((400 + 100 * i) * MS, &m);
+        requests += step.requests.len();
+        if let Some(r) = step.reconfig {
+            assert_eq!(r.source, WheelReconfig::HOLD);
+            assert!(r.reason.contains("stuck"), "{}", r.reason);
+        }
+    }
+    assert_eq!(requests, 0);
+    assert_eq!(c.stats().simulations_requested, 1);
+    // The wheels stay as they were (the dry-sand flat winner of the test table).
+    assert_eq!(c.current().map(|t| t.candidate.radius_m), Some(0.13));
+}

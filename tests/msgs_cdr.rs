@@ -398,6 +398,7 @@ fn interface_package_lists_every_msg_file() {
     assert_eq!(
         files,
         [
+            "PlantState.msg",
             "PwmSetpoint.msg",
             "SoilParameters.msg",
             "TerrainClass.msg",

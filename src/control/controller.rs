@@ -556,11 +556,18 @@ impl Controller {
         let terrain = terrain_of(msg, &self.table);
         let key = OnDemandKey::new(soil, terrain);
         if let Some(cell) = self.cache.get(&key) {
-            if let Some(w) = cell.winner {
-                let reason = format!("simulated on demand ({miss}): {}", cell.key());
-                let cell = cell.clone();
-                return self.target_from(&cell, w, None, WheelReconfig::SIMULATED, soil, reason);
-            }
+            let Some(w) = cell.winner else {
+                // Simulated already and every candidate got stuck: hold, do not ask again.
+                let reason = format!(
+                    "{}: every candidate gets stuck (simulated on demand); holding",
+                    cell.key()
+                );
+                self.note_hold(now_ns, reason, step);
+                return None;
+            };
+            let reason = format!("simulated on demand ({miss}): {}", cell.key());
+            let cell = cell.clone();
+            return self.target_from(&cell, w, None, WheelReconfig::SIMULATED, soil, reason);
         }
         let failed = self
             .failed

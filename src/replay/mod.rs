@@ -615,9 +615,9 @@ impl Engine {
         Ok(())
     }
 
-    /// Runs an on-demand request synchronously (memoised: same key, same answer). A cell in
-    /// which every candidate gets stuck is answered as a failure, so the controller falls
-    /// back to the nearest table entry instead of asking again.
+    /// Runs an on-demand request synchronously (memoised: same key, same answer), as the
+    /// node runs it off its executor; a cell in which every candidate gets stuck makes the
+    /// controller hold, as on the rover.
     fn simulate(&mut self, key: &OnDemandKey, soil: &Soil, terrain: TerrainKind) -> SimOutcome {
         if let Some(o) = self.sim_memo.get(key) {
             return o.clone();
@@ -631,9 +631,6 @@ impl Engine {
             terrain,
             &|| false,
         ) {
-            Ok(cell) if cell.winner.is_none() => {
-                SimOutcome::Failed(format!("{}: every candidate gets stuck", cell.key()))
-            }
             Ok(cell) => SimOutcome::Done(cell),
             Err(e) => SimOutcome::Failed(e.to_string()),
         };
