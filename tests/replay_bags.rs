@@ -434,7 +434,7 @@ fn params_file_sets_the_dwell_and_bad_values_name_the_key() {
 }
 
 /// A 40° dry-sand slope (outside the table; every on-demand candidate gets stuck): the
-/// replay says so (stuck events / plant stopped, fallback), exits 0 and still writes a
+/// replay says so (stuck events / plant stopped; the controller holds), exits 0 and still writes a
 /// complete bag with every recorded message passed through.
 #[test]
 fn impossible_slope_is_reported_not_fatal() {
@@ -464,7 +464,8 @@ fn impossible_slope_is_reported_not_fatal() {
         Some(1),
         "asked once, not in a loop"
     );
-    assert_eq!(r["controller"]["simulations_failed"].as_u64(), Some(1));
+    assert_eq!(r["controller"]["simulations_done"].as_u64(), Some(1));
+    assert_eq!(r["controller"]["simulations_failed"].as_u64(), Some(0));
     let d: Value =
         serde_json::from_slice(&py("replay_check.py", &[out.to_str().unwrap()])).unwrap();
     assert_eq!(d["rosbags"]["/terrain_class"].as_u64(), Some(301));
