@@ -9,6 +9,8 @@ pub mod bag;
 pub mod node;
 pub mod optimize;
 pub mod output;
+pub mod plant;
+pub mod record;
 pub mod simulate;
 pub mod soils;
 pub mod table;
@@ -40,6 +42,10 @@ pub enum Command {
     Bag(bag::Command),
     /// The onboard ROS 2 node (`--ros-args` as in ROS 2; `--check` resolves and exits).
     Node(node::Args),
+    /// HIL plant node: the rover model in (a multiple of) real time over DDS.
+    Plant(Box<plant::Args>),
+    /// Record the node's and plant's topics over DDS into a rosbag2 MCAP.
+    Record(record::Args),
 }
 
 /// Runs the command line and maps errors to exit codes (1: bad input or failed run).
@@ -53,6 +59,8 @@ pub fn main() -> ExitCode {
         Command::Simulate(a) => simulate::run(a),
         Command::Bag(c) => bag::run(c),
         Command::Node(a) => node::run(a),
+        Command::Plant(a) => plant::run(a),
+        Command::Record(a) => record::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

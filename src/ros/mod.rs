@@ -2,4 +2,6 @@
 
 pub mod node;
 pub mod params;
+pub mod plant_node;
 pub mod qos;
+pub mod record;

@@ -1,0 +1,105 @@
+//! `wheel-reconfig plant`: the HIL plant node (SPEC §5) standing in for the rover hardware.
+
+use std::path::PathBuf;
+
+use crate::ros::params;
+use crate::ros::plant_node::{self, PlantNodeConfig};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Course file (segments with profile and soil).
+    #[arg(long, default_value = "config/courses/sand_to_loam_hill.yaml")]
+    pub course: PathBuf,
+    /// Rover configuration file (default: the built-in config/rover.yaml).
+    #[arg(long)]
+    pub rover: Option<PathBuf>,
+    /// Simulated seconds per wall second (1 = real time).
+    #[arg(long, default_value_t = 1.0)]
+    pub rate: f64,
+    /// Plant step, s.
+    #[arg(long, default_value_t = 0.002)]
+    pub dt: f64,
+    /// Initial wheel radius, m.
+    #[arg(long, default_value_t = 0.15)]
+    pub radius: f64,
+    /// Probability of a wrong soil label per terrain_class message (0-1).
+    #[arg(long = "label-noise", default_value_t = 0.0)]
+    pub label_noise: f64,
+    /// Seed of the label-noise generator.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Confidence sent with each label (0-1).
+    #[arg(long, default_value_t = 0.9)]
+    pub confidence: f32,
+    /// Publish rosgraph_msgs/Clock on /clock (simulated time).
+    #[arg(long)]
+    pub clock: bool,
+    /// wheel_state rate, Hz of simulated time.
+    #[arg(long = "state-rate", default_value_t = 50.0)]
+    pub state_rate: f64,
+    /// terrain_class rate, Hz of simulated time.
+    #[arg(long = "terrain-rate", default_value_t = 10.0)]
+    pub terrain_rate: f64,
+    /// Obstacles this far ahead of the front wheel are reported, m.
+    #[arg(long, default_value_t = 0.5)]
+    pub lookahead: f64,
+    /// Stop after this much simulated time, s.
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Status line period, wall seconds.
+    #[arg(long = "status-period", default_value_t = 5.0)]
+    pub status_period: f64,
+    /// Six wheel names (front, middle, rear; left then right), comma-separated.
+    #[arg(long = "wheel-names", value_delimiter = ',')]
+    pub wheel_names: Option<Vec<String>>,
+    /// Print the final report as one JSON object on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// ROS arguments: `--ros-args -r __ns:=/rover -r __node:=name -r from:=to`.
+    #[arg(
+        trailing_var_arg = true,
+        allow_hyphen_values = true,
+        value_name = "ROS_ARGS"
+    )]
+    pub ros_args: Vec<String>,
+}
+
+pub fn run(args: &Args) -> anyhow::Result<()> {
+    let ros = params::parse_ros_args(&args.ros_args)?;
+    let domain = std::env::var("ROS_DOMAIN_ID").ok();
+    let mut cfg = PlantNodeConfig::new(args.course.clone(), &ros, domain.as_deref())?;
+    cfg.rover = args.rover.clone();
+    cfg.rate = args.rate;
+    cfg.dt_s = args.dt;
+    cfg.radius_m = args.radius;
+    cfg.label_noise = args.label_noise;
+    cfg.seed = args.seed;
+    cfg.confidence = args.confidence;
+    cfg.clock = args.clock;
+    cfg.wheel_state_rate_hz = args.state_rate;
+    cfg.terrain_rate_hz = args.terrain_rate;
+    cfg.lookahead_m = args.lookahead;
+    cfg.duration_s = args.duration;
+    cfg.status_period_s = args.status_period;
+    if let Some(n) = &args.wheel_names {
+        cfg.wheel_names = n.clone();
+    }
+    cfg.validate()?;
+    let _ = tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env()
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info")),
+        )
+        .with_writer(std::io::stderr)
+        .try_init();
+    let report = plant_node::run(cfg)?;
+    if args.json {
+        crate::cli::output::print_json(&report)?;
+    } else {
+        eprintln!(
+            "plant stopped ({}): {:.1} s simulated in {:.1} s, distance {:.2} m",
+            report.stopped_by, report.sim_time_s, report.wall_time_s, report.distance_m
+        );
+    }
+    Ok(())
+}

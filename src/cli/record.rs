@@ -1,0 +1,68 @@
+//! `wheel-reconfig record`: record the node's and plant's topics over DDS into a rosbag2
+//! MCAP (SPEC §6), finished cleanly on SIGINT/SIGTERM or after `--duration`.
+
+use std::path::PathBuf;
+
+use crate::ros::params;
+use crate::ros::record::{self, RecordConfig};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Output bag (`.mcap`).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Topics as NAME[:TYPE] (default: terrain_class wheel_state wheel_reconfig pwm_setpoint
+    /// /diagnostics /clock, relative names in the namespace).
+    #[arg(long, num_args = 1.., value_delimiter = ',')]
+    pub topics: Vec<String>,
+    /// Stop after this many seconds.
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Print a summary as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// ROS arguments: `--ros-args -r __ns:=/rover -r from:=to`.
+    #[arg(long = "ros-args", num_args = 0.., allow_hyphen_values = true, value_name = "ROS_ARGS")]
+    pub ros_args: Option<Vec<String>>,
+}
+
+pub fn run(args: &Args) -> anyhow::Result<()> {
+    let tokens = args.ros_args.clone().unwrap_or_default();
+    let ros = params::parse_ros_args(&tokens)?;
+    let domain = std::env::var("ROS_DOMAIN_ID").ok();
+    let cfg = RecordConfig::new(
+        args.out.clone(),
+        &args.topics,
+        &ros,
+        domain.as_deref(),
+        args.duration,
+    )?;
+    let _ = tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env()
+                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info")),
+        )
+        .with_writer(std::io::stderr)
+        .try_init();
+    let report = record::run(cfg)?;
+    if args.json {
+        let messages: serde_json::Map<String, serde_json::Value> = report
+            .messages
+            .iter()
+            .map(|(t, n)| (t.clone(), serde_json::json!(n)))
+            .collect();
+        crate::cli::output::print_json(&serde_json::json!({
+            "out": report.out,
+            "messages": messages,
+            "duration_s": report.duration_s,
+            "stopped_by": report.stopped_by,
+            "encode_errors": report.encode_errors,
+        }))?;
+    } else {
+        for (t, n) in &report.messages {
+            eprintln!("{t}: {n} messages");
+        }
+        eprintln!("wrote {} ({})", report.out.display(), report.stopped_by);
+    }
+    Ok(())
+}

@@ -1,0 +1,279 @@
+//! Closed loop over loopback DDS: `wheel-reconfig node` + `wheel-reconfig plant` (10× real
+//! time, label flicker on) + `wheel-reconfig record`, each its own process on a unique
+//! ROS_DOMAIN_ID. The course changes soil, then slope; the expected radii are read straight
+//! from the shipped table file's cells (serde_yaml), not through the table code.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use serde_json::Value;
+use wheel_reconfig::bag::BagReader;
+use wheel_reconfig::msgs::{TerrainClass, WheelReconfig, WheelState};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+const BIN: &str = env!("CARGO_BIN_EXE_wheel-reconfig");
+
+/// Domains 221–232 (the node's DDS tests use 20–219).
+fn domain(offset: u16) -> u16 {
+    221 + (std::process::id() % 6) as u16 * 2 + offset
+}
+
+struct Proc(Child);
+
+impl Drop for Proc {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn spawn(args: &[String], domain: u16, log: &Path, stdout: Option<&Path>) -> Proc {
+    let out = match stdout {
+        Some(p) => Stdio::from(std::fs::File::create(p).unwrap()),
+        None => Stdio::null(),
+    };
+    Proc(
+        Command::new(BIN)
+            .args(args)
+            .current_dir(ROOT)
+            .env("ROS_DOMAIN_ID", domain.to_string())
+            .env("RUST_LOG", "info,rustdds=off")
+            .stdout(out)
+            .stderr(std::fs::File::create(log).unwrap())
+            .spawn()
+            .unwrap(),
+    )
+}
+
+fn signal(p: &Proc, sig: &str) {
+    assert!(Command::new("kill")
+        .args([sig, &p.0.id().to_string()])
+        .status()
+        .unwrap()
+        .success());
+}
+
+fn wait_exit(p: &mut Proc, timeout: Duration) -> std::process::ExitStatus {
+    let end = Instant::now() + timeout;
+    while Instant::now() < end {
+        if let Some(s) = p.0.try_wait().unwrap() {
+            return s;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    panic!("process {} did not exit within {timeout:?}", p.0.id());
+}
+
+/// Winner radius of a cell in the table file (soil, "flat" or slope in degrees).
+fn table_winner(table: &Path, soil: &str, slope_deg: Option<f64>) -> f64 {
+    let doc: serde_yaml::Value =
+        serde_yaml::from_str(&std::fs::read_to_string(table).unwrap()).unwrap();
+    let cells = doc["cells"].as_sequence().unwrap();
+    let cell = cells
+        .iter()
+        .find(|c| {
+            c["soil"].as_str() == Some(soil)
+                && match slope_deg {
+                    None => c["terrain"]["kind"].as_str() == Some("flat"),
+                    Some(d) => {
+                        c["terrain"]["kind"].as_str() == Some("slope")
+                            && (c["terrain"]["slope_deg"].as_f64().unwrap() - d).abs() < 1e-9
+                    }
+                }
+        })
+        .unwrap_or_else(|| panic!("no cell {soil} {slope_deg:?}"));
+    cell["winner_radius_m"].as_f64().unwrap()
+}
+
+fn s(v: &[&str]) -> Vec<String> {
+    v.iter().map(|x| x.to_string()).collect()
+}
+
+#[test]
+fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = domain(0);
+    let table = Path::new(ROOT).join("config/lookup_table.yaml");
+    let course = Path::new(ROOT).join("config/courses/soil_and_slope_change.yaml");
+    let bag: PathBuf = dir.path().join("closed_loop.mcap");
+
+    let mut rec = spawn(
+        &s(&["record", "--out", bag.to_str().unwrap(), "--json"]),
+        d,
+        &dir.path().join("record.log"),
+        Some(&dir.path().join("record.json")),
+    );
+    let mut node = spawn(
+        &[
+            s(&["node", "--ros-args", "-p"]),
+            vec![format!("table_file:={}", table.display())],
+            s(&[
+                "-p",
+                "dwell_time_s:=0.5",
+                "-p",
+                "wheel_state_timeout_s:=2.0",
+            ]),
+        ]
+        .concat(),
+        d,
+        &dir.path().join("node.log"),
+        None,
+    );
+    std::thread::sleep(Duration::from_secs(2));
+    // 130 s of plant time at 10× real time; terrain at 1 Hz plant time = 10 Hz wall.
+    let plant_json = dir.path().join("plant.json");
+    let mut plant = spawn(
+        &s(&[
+            "plant",
+            "--course",
+            course.to_str().unwrap(),
+            "--rate",
+            "10",
+            "--terrain-rate",
+            "1",
+            "--state-rate",
+            "5",
+            "--label-noise",
+            "0.15",
+            "--seed",
+            "7",
+            "--clock",
+            "--duration",
+            "130",
+            "--status-period",
+            "1",
+            "--json",
+        ]),
+        d,
+        &dir.path().join("plant.log"),
+        Some(&plant_json),
+    );
+    let st = wait_exit(&mut plant, Duration::from_secs(90));
+    let plant_log = std::fs::read_to_string(dir.path().join("plant.log")).unwrap();
+    let node_log = std::fs::read_to_string(dir.path().join("node.log")).unwrap();
+    assert!(
+        st.success(),
+        "plant failed:\n{plant_log}\nnode:\n{node_log}"
+    );
+    std::thread::sleep(Duration::from_millis(500));
+    signal(&node, "-INT");
+    signal(&rec, "-INT");
+    assert!(wait_exit(&mut node, Duration::from_secs(20)).success());
+    assert!(
+        wait_exit(&mut rec, Duration::from_secs(20)).success(),
+        "record failed: {}",
+        std::fs::read_to_string(dir.path().join("record.log")).unwrap()
+    );
+
+    let report: Value = serde_json::from_str(&std::fs::read_to_string(&plant_json).unwrap())
+        .unwrap_or_else(|e| panic!("plant JSON: {e}\n{plant_log}"));
+    let c = &report["counters"];
+    // Flicker happened: wrong labels were published.
+    assert!(c["wrong_labels"].as_u64().unwrap() >= 3, "{report}");
+    assert_eq!(c["wheel_reconfig_rejected"], 0, "{report}");
+    assert!(c["pwm_applied"].as_u64().unwrap() > 50, "{report}");
+    // The rover kept moving: well over half the distance 0.1 m/s would give, not stuck.
+    let dist = report["distance_m"].as_f64().unwrap();
+    assert!(dist > 0.5 * 0.1 * 130.0, "distance {dist} m\n{plant_log}");
+    assert_eq!(report["stuck"], false);
+
+    // The bag: every topic recorded, read back with our reader.
+    let mut reader = BagReader::open(&bag).unwrap();
+    let mut counts = std::collections::BTreeMap::<String, usize>::new();
+    let mut reconfigs = Vec::new();
+    let mut wrong = 0;
+    let mut soils_seen = Vec::new();
+    let mut last_state = None;
+    for m in reader.messages() {
+        let m = m.unwrap();
+        *counts.entry(m.topic.to_string()).or_default() += 1;
+        match &*m.topic {
+            "/wheel_reconfig" => reconfigs.push(m.decode::<WheelReconfig>().unwrap()),
+            "/terrain_class" => {
+                let t = m.decode::<TerrainClass>().unwrap();
+                if soils_seen.last() != Some(&t.soil) {
+                    soils_seen.push(t.soil.clone());
+                }
+                if !["mars_simulant", "dry_sand"].contains(&t.soil.as_str()) {
+                    wrong += 1;
+                }
+            }
+            "/wheel_state" => last_state = Some(m.decode::<WheelState>().unwrap()),
+            _ => {}
+        }
+    }
+    for t in [
+        "/terrain_class",
+        "/wheel_state",
+        "/wheel_reconfig",
+        "/pwm_setpoint",
+        "/diagnostics",
+        "/clock",
+    ] {
+        assert!(
+            counts.get(t).copied().unwrap_or(0) > 0,
+            "{t} missing: {counts:?}"
+        );
+    }
+    assert!(wrong > 0, "no flicker in the bag");
+    // Real changes: start on mars simulant (flat), dry sand (flat), dry sand 15°.
+    let expected = [
+        table_winner(&table, "mars_simulant", None),
+        table_winner(&table, "dry_sand", None),
+        table_winner(&table, "dry_sand", Some(15.0)),
+    ];
+    let radii: Vec<f64> = reconfigs
+        .iter()
+        .filter(|r| r.source == WheelReconfig::TABLE)
+        .map(|r| r.radius_m[0])
+        .collect();
+    assert!(
+        reconfigs.len() <= expected.len(),
+        "{} reconfigurations for {} terrain changes: {radii:?}\n{node_log}",
+        reconfigs.len(),
+        expected.len()
+    );
+    assert_eq!(radii.len(), expected.len(), "{radii:?} vs {expected:?}");
+    for (got, want) in radii.iter().zip(expected) {
+        assert!((got - want).abs() < 1e-9, "{radii:?} vs {expected:?}");
+    }
+    // The plant's wheels reached the last command.
+    let ws = last_state.unwrap();
+    assert_eq!(ws.name.len(), 6);
+    assert!(
+        ws.radius_m.iter().all(|r| (r - expected[2]).abs() < 1e-6),
+        "{ws:?}"
+    );
+    let rec_json: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("record.json")).unwrap())
+            .unwrap();
+    assert_eq!(rec_json["stopped_by"], "SIGINT");
+    assert_eq!(
+        rec_json["messages"]["/wheel_state"].as_u64().unwrap() as usize,
+        counts["/wheel_state"]
+    );
+}
+
+#[test]
+fn plant_rejects_out_of_range_flags_naming_them() {
+    let out = Command::new(BIN)
+        .args(["plant", "--label-noise", "1.5"])
+        .current_dir(ROOT)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--label-noise"), "{err}");
+    let out = Command::new(BIN)
+        .args(["record", "--out", "/tmp/x.mcap", "--topics", "/odd_topic"])
+        .env("ROS_DOMAIN_ID", domain(1).to_string())
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("/odd_topic") && err.contains("NAME:TYPE"),
+        "{err}"
+    );
+}
