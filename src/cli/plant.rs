@@ -34,6 +34,9 @@ pub struct Args {
     /// Publish rosgraph_msgs/Clock on /clock (simulated time).
     #[arg(long)]
     pub clock: bool,
+    /// /clock rate, Hz of simulated time.
+    #[arg(long = "clock-rate", default_value_t = 100.0)]
+    pub clock_rate: f64,
     /// wheel_state rate, Hz of simulated time.
     #[arg(long = "state-rate", default_value_t = 50.0)]
     pub state_rate: f64,
@@ -76,6 +79,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     cfg.seed = args.seed;
     cfg.confidence = args.confidence;
     cfg.clock = args.clock;
+    cfg.clock_rate_hz = args.clock_rate;
     cfg.wheel_state_rate_hz = args.state_rate;
     cfg.terrain_rate_hz = args.terrain_rate;
     cfg.lookahead_m = args.lookahead;

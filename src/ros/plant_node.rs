@@ -62,6 +62,8 @@ pub struct PlantNodeConfig {
     /// Confidence sent with every label.
     pub confidence: f32,
     pub clock: bool,
+    /// `/clock` rate, Hz of simulated time (at most one per 10 ms wall tick).
+    pub clock_rate_hz: f64,
     pub wheel_state_rate_hz: f64,
     pub terrain_rate_hz: f64,
     /// An obstacle this far ahead of the front wheel is reported, m.
@@ -121,6 +123,7 @@ impl PlantNodeConfig {
             seed: 1,
             confidence: 0.9,
             clock: false,
+            clock_rate_hz: 100.0,
             wheel_state_rate_hz: 50.0,
             terrain_rate_hz: 10.0,
             lookahead_m: 0.5,
@@ -145,6 +148,7 @@ impl PlantNodeConfig {
         check("--confidence", f64::from(self.confidence), 0.0, 1.0)?;
         check("--state-rate", self.wheel_state_rate_hz, 0.1, 1000.0)?;
         check("--terrain-rate", self.terrain_rate_hz, 0.1, 1000.0)?;
+        check("--clock-rate", self.clock_rate_hz, 0.1, 1000.0)?;
         check("--lookahead", self.lookahead_m, 0.0, 10.0)?;
         check("--status-period", self.status_period_s, 0.1, 3600.0)?;
         if let Some(d) = self.duration_s {
@@ -638,7 +642,8 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let state_every = 1.0 / cfg.wheel_state_rate_hz;
     let terrain_every = 1.0 / cfg.terrain_rate_hz;
-    let (mut next_state, mut next_terrain) = (0.0_f64, 0.0_f64);
+    let clock_every = 1.0 / cfg.clock_rate_hz;
+    let (mut next_state, mut next_terrain, mut next_clock) = (0.0_f64, 0.0_f64, 0.0_f64);
     let started = Instant::now();
     let mut last_status = Instant::now();
     let mut sim_offset = 0.0_f64;
@@ -692,7 +697,8 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
                         publish(&terrain_pub, m, &mut hil.counters.publish_errors, &t.terrain_class);
                     }
                 }
-                if let Some(c) = &clock_pub {
+                if let Some(c) = clock_pub.as_ref().filter(|_| hil.plant().time_s() + 1e-9 >= next_clock) {
+                    next_clock = hil.plant().time_s() + clock_every;
                     let clock = Clock { clock: Time::from_nanos(hil.stamp_ns()) };
                     publish(c, clock, &mut hil.counters.publish_errors, &t.clock);
                 }
