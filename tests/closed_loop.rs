@@ -277,3 +277,83 @@ fn plant_rejects_out_of_range_flags_naming_them() {
         "{err}"
     );
 }
+
+#[test]
+fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = domain(1);
+    let bag = dir.path().join("ns.mcap");
+    let mut rec = spawn(
+        &s(&[
+            "record",
+            "--out",
+            bag.to_str().unwrap(),
+            "--json",
+            "--ros-args",
+            "-r",
+            "__ns:=/rover",
+        ]),
+        d,
+        &dir.path().join("record.log"),
+        Some(&dir.path().join("record.json")),
+    );
+    std::thread::sleep(Duration::from_secs(1));
+    let plant_json = dir.path().join("plant.json");
+    let mut plant = spawn(
+        &s(&[
+            "plant",
+            "--course",
+            "config/courses/sandy_loam_bump.yaml",
+            "--json",
+            "--status-period",
+            "0.5",
+            "--ros-args",
+            "-r",
+            "__ns:=/rover",
+        ]),
+        d,
+        &dir.path().join("plant.log"),
+        Some(&plant_json),
+    );
+    std::thread::sleep(Duration::from_secs(4));
+    signal(&plant, "-TERM");
+    let st = wait_exit(&mut plant, Duration::from_secs(20));
+    let log = std::fs::read_to_string(dir.path().join("plant.log")).unwrap();
+    assert!(st.success(), "{log}");
+    assert!(
+        log.contains("distance=") && log.contains("slip=["),
+        "no status line: {log}"
+    );
+    let report: Value =
+        serde_json::from_str(&std::fs::read_to_string(&plant_json).unwrap()).unwrap();
+    assert_eq!(report["stopped_by"], "SIGTERM");
+    // No PWM was sent: the rover stood still (no drive, so ~zero distance).
+    assert!(
+        report["distance_m"].as_f64().unwrap().abs() < 0.01,
+        "{report}"
+    );
+    signal(&rec, "-TERM");
+    assert!(wait_exit(&mut rec, Duration::from_secs(20)).success());
+    let rj: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("record.json")).unwrap())
+            .unwrap();
+    assert_eq!(rj["stopped_by"], "SIGTERM");
+    let mut reader = BagReader::open(&bag).unwrap();
+    let topics: Vec<String> = reader.channels().iter().map(|c| c.topic.clone()).collect();
+    assert!(
+        topics.contains(&"/rover/wheel_state".to_string()),
+        "{topics:?}"
+    );
+    assert!(topics.contains(&"/diagnostics".to_string()), "{topics:?}");
+    let mut n = 0;
+    for m in reader.messages() {
+        let m = m.unwrap();
+        if &*m.topic == "/rover/wheel_state" {
+            let ws = m.decode::<WheelState>().unwrap();
+            assert!(ws.radius_m.iter().all(|r| (r - 0.15).abs() < 1e-12));
+            n += 1;
+        }
+    }
+    assert!(n > 0);
+    assert_eq!(rj["messages"]["/rover/wheel_state"].as_u64(), Some(n));
+}

@@ -698,7 +698,8 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
                     }
                 }
                 if let Some(c) = clock_pub.as_ref().filter(|_| hil.plant().time_s() + 1e-9 >= next_clock) {
-                    next_clock = hil.plant().time_s() + clock_every;
+                    // On schedule; after a lag, restart from now rather than burst.
+                    next_clock = (next_clock + clock_every).max(hil.plant().time_s());
                     let clock = Clock { clock: Time::from_nanos(hil.stamp_ns()) };
                     publish(c, clock, &mut hil.counters.publish_errors, &t.clock);
                 }
