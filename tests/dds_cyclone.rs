@@ -18,7 +18,7 @@ use wheel_reconfig::physics::{Soil, Wheel};
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 fn domain(offset: u16) -> u16 {
-    20 + (std::process::id() % 50) as u16 * 4 + offset
+    20 + (std::process::id() % 25) as u16 * 8 + offset
 }
 
 fn require_cyclonedds() {
@@ -233,11 +233,48 @@ fn cyclone_peer_drives_the_node_and_gets_table_values() {
 
 #[test]
 fn late_joining_reader_gets_only_the_last_command() {
+    late_joiner(1, "0.2", true);
+}
+
+#[test]
+fn late_joining_reader_gets_only_the_last_command_with_a_writer_per_command() {
+    late_joiner(4, "0.0", true);
+}
+
+/// SPEC §9's trap: with no reader while commands go out, RustDDS keeps them all.
+#[test]
+fn late_joining_reader_gets_only_the_last_command_when_nobody_listened() {
+    late_joiner(3, "0.2", false);
+}
+
+/// Three commands, then a new Cyclone participant with a transient-local reader.
+/// `LATCH_SINGLE_SAMPLE=false` in the environment turns the node's fix off (to see the trap).
+fn late_joiner(offset: u16, swap: &str, live: bool) {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(1);
-    let node = start_node(dir.path(), d, &[]);
-    let out = run_peer("latejoin", d, "", &[], Duration::from_secs(90), |_| {});
+    let d = domain(offset);
+    let latch = std::env::var("LATCH_SINGLE_SAMPLE").unwrap_or_else(|_| "true".into());
+    let node = start_node(
+        dir.path(),
+        d,
+        &[
+            "-p",
+            &format!("latch_swap_delay_s:={swap}"),
+            "-p",
+            "diagnostics_period_s:=0.2",
+            "-p",
+            &format!("latch_single_sample:={latch}"),
+        ],
+    );
+    let live_env = if live { "1" } else { "0" };
+    let out = run_peer(
+        "latejoin",
+        d,
+        "",
+        &[("LIVE_READER", live_env)],
+        Duration::from_secs(90),
+        |_| {},
+    );
     let ok: Vec<bool> = out["ok"]
         .as_array()
         .unwrap()
@@ -280,6 +317,17 @@ fn bad_input_is_rejected_counted_and_good_input_still_works() {
         "{diag}"
     );
     assert!(n("table.file").ends_with("table.yaml"));
+    // After a flood of 2000 invalid messages: still deciding, every delivered one counted.
+    assert!(out["ok_flood"].as_bool().unwrap(), "{out}\n{log}");
+    let after = &out["after_flood"];
+    let rejected: u64 = after["terrain_class.rejected"]
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
+    println!("terrain_class.rejected after the flood: {rejected}");
+    assert!((9..=2008).contains(&rejected), "{after}");
+    assert_eq!(after["last_decision.terrain_key"], "dry_sand/slope:20");
 }
 
 /// End-to-end latency terrain_class → wheel_reconfig over loopback DDS (run with
@@ -288,9 +336,9 @@ fn bad_input_is_rejected_counted_and_good_input_still_works() {
 #[ignore]
 fn latency_terrain_to_reconfig() {
     require_cyclonedds();
-    for latch in ["true", "false"] {
+    for (latch, swap) in [("true", "0.2"), ("true", "0.0"), ("false", "0.0")] {
         let dir = tempfile::tempdir().unwrap();
-        let d = domain(3);
+        let d = domain(7);
         let _node = start_node(
             dir.path(),
             d,
@@ -299,6 +347,8 @@ fn latency_terrain_to_reconfig() {
                 "dwell_time_s:=0.0",
                 "-p",
                 &format!("latch_single_sample:={latch}"),
+                "-p",
+                &format!("latch_swap_delay_s:={swap}"),
             ],
         );
         let out = run_peer(
@@ -309,7 +359,7 @@ fn latency_terrain_to_reconfig() {
             Duration::from_secs(120),
             |_| {},
         );
-        println!("latch_single_sample={latch}: {out}");
+        println!("latch_single_sample={latch} latch_swap_delay_s={swap}: {out}");
     }
 }
 
@@ -322,14 +372,20 @@ fn rss_kb(pid: u32) -> u64 {
         .unwrap_or(0)
 }
 
-/// Node resident memory under 100 Hz input (LOAD_SECONDS, default 180; `--ignored`).
+/// Node resident memory under 100 Hz input (LOAD_SECONDS, default 180; `--ignored`;
+/// `LATCH_SINGLE_SAMPLE=false` to compare without the writer swaps).
 #[test]
 #[ignore]
 fn memory_under_100_hz_input() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(3);
-    let node = start_node(dir.path(), d, &[]);
+    let d = domain(7);
+    let latch = std::env::var("LATCH_SINGLE_SAMPLE").unwrap_or_else(|_| "true".into());
+    let node = start_node(
+        dir.path(),
+        d,
+        &["-p", &format!("latch_single_sample:={latch}")],
+    );
     let secs = std::env::var("LOAD_SECONDS").unwrap_or_else(|_| "180".into());
     let pid = node.0.id();
     let start = std::sync::Arc::new(std::sync::Mutex::new(0u64));
@@ -352,4 +408,101 @@ fn memory_under_100_hz_input() {
         start.lock().unwrap(),
         end
     );
+}
+
+/// A table miss over DDS: HOLD while simulating off the executor, then SIMULATED with the
+/// winner the library's on-demand decision gives; with a budget too small, FALLBACK.
+#[test]
+fn unknown_soil_is_simulated_on_demand_or_falls_back() {
+    use wheel_reconfig::table::{OnDemand, SteadyStateSimulator, Table, TerrainKind};
+    require_cyclonedds();
+    let shipped = Path::new(ROOT).join("config/lookup_table.yaml");
+    let table = Table::load(&shipped, None).unwrap();
+    assert_eq!(table.model, "steady");
+    let est = Soil {
+        name: "estimated:unknown".into(),
+        n: 0.9,
+        kc: 5000.0,
+        kphi: 3.0e6,
+        cohesion_pa: 2500.0,
+        friction_angle_deg: 35.0,
+        shear_modulus_m: 0.015,
+        unit_weight_n_m3: 15000.0,
+        a0: 0.4,
+        a1: 0.1,
+        lambda: 1.0,
+        kpc: None,
+        kpgamma: None,
+        source: String::new(),
+    };
+    assert!(
+        table.match_soil(&est).is_none(),
+        "the estimate must be a miss"
+    );
+    let terrain = TerrainKind::Slope { slope_deg: 7.0 };
+    let cell = OnDemand::decide(
+        &SteadyStateSimulator::default(),
+        &table.grid,
+        &table.candidates,
+        &est,
+        terrain,
+        &|| false,
+    )
+    .unwrap();
+    let want_r = table.candidates[cell.winner.unwrap()].radius_m;
+    for (offset, budget, want_source) in [(5u16, "30.0", 1u64), (6, "0.000001", 2)] {
+        let dir = tempfile::tempdir().unwrap();
+        let d = domain(offset);
+        let sh = shipped.to_str().unwrap().to_string();
+        let node = start_node(
+            dir.path(),
+            d,
+            &[
+                "-p",
+                &format!("simulation_budget_s:={budget}"),
+                "-p",
+                &format!("table_file:={sh}"),
+            ],
+        );
+        let out = run_peer("ondemand", d, "", &[], Duration::from_secs(90), |_| {});
+        let recs = out["reconfigs"].as_array().unwrap();
+        let hold = recs.iter().find(|r| r["source"] == 3).expect("HOLD first");
+        assert!(
+            hold["reason"].as_str().unwrap().contains("simulating"),
+            "{hold}"
+        );
+        // The decision as /diagnostics reports it (a decision that keeps the wheel size is
+        // recorded there but not re-sent on wheel_reconfig).
+        let diag = &out["diagnostics"];
+        let source = diag["last_decision.source"].as_str().unwrap_or("missing");
+        let reason = diag["last_decision.reason"].as_str().unwrap_or("");
+        let radius: f64 = diag["last_decision.radius_m"]
+            .as_str()
+            .unwrap_or("nan")
+            .parse()
+            .unwrap();
+        assert_eq!(
+            source,
+            ["", "SIMULATED", "FALLBACK"][want_source as usize],
+            "{out}\n{}",
+            node.log()
+        );
+        if let Some(r) = recs.iter().find(|r| {
+            r["source"] == want_source && !r["reason"].as_str().unwrap().starts_with("re-sent")
+        }) {
+            assert_eq!(r["reason"].as_str().unwrap(), reason);
+        }
+        if want_source == 1 {
+            assert_eq!(
+                diag["last_decision.terrain_key"],
+                "estimated:unknown/slope:7"
+            );
+            assert!((radius - want_r).abs() < 1e-4, "{radius} vs {want_r}");
+        } else {
+            assert!(
+                reason.contains("fallback") && reason.contains("time budget"),
+                "{reason}"
+            );
+        }
+    }
 }

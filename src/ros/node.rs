@@ -61,29 +61,92 @@ fn topic<M: RosMessage>(
         .map_err(|e| anyhow!("cannot create topic {name}: {e:?}"))
 }
 
-/// `wheel_reconfig` publisher; with `single_sample` it is replaced before each publish so
-/// that its history holds only the newest command (SPEC §9 late-joiner trap).
+/// `wheel_reconfig` publisher. RustDDS keeps a transient-local writer's whole history until
+/// readers acknowledge it, so a late joiner would get every past command (SPEC §9). With
+/// `single_sample`, the writer is replaced by a fresh one holding only the newest command:
+/// either before each publish (`swap_delay` zero: no duplicates, but live readers wait for
+/// the new writer's discovery), or `swap_delay` after a publish on the current writer (fast
+/// path; live readers then get the newest command once more from the new writer).
+///
+/// The writers are made on the RustDDS participant directly: ros2-client's `Node` never
+/// forgets a writer it made, so swapping its publishers would grow the node's graph
+/// information without bound. (`ros2 topic info` still sees them through DDS discovery;
+/// `ros2 node info` does not list `wheel_reconfig` under this node.)
 struct LatchedPublisher {
     topic: rustdds::Topic,
-    publisher: Option<Publisher<WheelReconfig>>,
+    dds: rustdds::Publisher,
+    writer: Option<rustdds::no_key::DataWriterCdr<WheelReconfig>>,
     single_sample: bool,
+    swap_delay: Duration,
+    last: Option<WheelReconfig>,
+    swap_at: Option<Instant>,
 }
 
 impl LatchedPublisher {
-    fn publish(&mut self, node: &mut Node, msg: WheelReconfig) -> anyhow::Result<()> {
-        if self.single_sample || self.publisher.is_none() {
-            self.publisher = None;
-            self.publisher = Some(
-                node.create_publisher(&self.topic, Some(qos::latched()))
-                    .map_err(|e| anyhow!("wheel_reconfig publisher: {e:?}"))?,
-            );
+    fn new(
+        context: &Context,
+        topic: rustdds::Topic,
+        single_sample: bool,
+        swap_delay: Duration,
+    ) -> anyhow::Result<LatchedPublisher> {
+        let dds = context
+            .domain_participant()
+            .create_publisher(&rustdds::QosPolicies::from(&qos::latched()))
+            .map_err(|e| anyhow!("wheel_reconfig DDS publisher: {e:?}"))?;
+        Ok(LatchedPublisher {
+            topic,
+            dds,
+            writer: None,
+            single_sample,
+            swap_delay,
+            last: None,
+            swap_at: None,
+        })
+    }
+
+    fn fresh(&self) -> anyhow::Result<rustdds::no_key::DataWriterCdr<WheelReconfig>> {
+        self.dds
+            .create_datawriter_no_key_cdr::<WheelReconfig>(
+                &self.topic,
+                Some(rustdds::QosPolicies::from(&qos::latched())),
+            )
+            .map_err(|e| anyhow!("wheel_reconfig writer: {e:?}"))
+    }
+
+    fn publish(&mut self, msg: WheelReconfig) -> anyhow::Result<()> {
+        if self.single_sample && self.swap_delay.is_zero() {
+            let w = self.fresh()?;
+            self.writer = None;
+            self.writer = Some(w);
+        } else if self.writer.is_none() {
+            self.writer = Some(self.fresh()?);
         }
-        match &self.publisher {
-            Some(p) => p
-                .publish(msg)
+        if self.single_sample && !self.swap_delay.is_zero() {
+            self.last = Some(msg.clone());
+            self.swap_at = Some(Instant::now() + self.swap_delay);
+        }
+        match &self.writer {
+            Some(w) => w
+                .write(msg, None)
                 .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}")),
             None => Ok(()),
         }
+    }
+
+    /// Swaps to a fresh writer holding only the newest command, when due.
+    fn maintain(&mut self) -> anyhow::Result<()> {
+        if self.swap_at.is_none_or(|t| Instant::now() < t) {
+            return Ok(());
+        }
+        self.swap_at = None;
+        let Some(last) = self.last.take() else {
+            return Ok(());
+        };
+        let w = self.fresh()?;
+        w.write(last, None)
+            .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}"))?;
+        self.writer = Some(w);
+        Ok(())
     }
 }
 
@@ -138,11 +201,12 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
     let diag_pub = node
         .create_publisher::<DiagnosticArray>(&diag_topic, Some(diag_qos))
         .map_err(|e| anyhow!("publishing {}: {e:?}", t.diagnostics))?;
-    let mut reconfig_pub = LatchedPublisher {
-        topic: reconfig_topic,
-        publisher: None,
-        single_sample: cfg.latch_single_sample,
-    };
+    let mut reconfig_pub = LatchedPublisher::new(
+        &context,
+        reconfig_topic,
+        cfg.latch_single_sample,
+        Duration::from_secs_f64(cfg.latch_swap_delay_s),
+    )?;
     let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
     let spin_task = tokio::spawn(async move {
         if let Err(e) = spinner.spin().await {
@@ -176,10 +240,14 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
     diag_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
 
     loop {
-        let started = Instant::now();
+        // Set when an input arrives: decision latency = controller step + publishing.
+        let mut arrived: Option<Instant> = None;
         let step: Step = tokio::select! {
             r = terrain_stream.next() => match r {
-                Some(Ok((msg, _info))) => ctl.on_terrain(now_ns(), &msg),
+                Some(Ok((msg, _info))) => {
+                    arrived = Some(Instant::now());
+                    ctl.on_terrain(now_ns(), &msg)
+                }
                 Some(Err(e)) => {
                     shell.terrain_malformed += 1;
                     shell.last_rejection = format!("{}: undecodable message: {e}", t.terrain_class);
@@ -188,7 +256,10 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
                 None => break,
             },
             r = wheel_stream.next() => match r {
-                Some(Ok((msg, _info))) => ctl.on_wheel_state(now_ns(), &msg),
+                Some(Ok((msg, _info))) => {
+                    arrived = Some(Instant::now());
+                    ctl.on_wheel_state(now_ns(), &msg)
+                }
                 Some(Err(e)) => {
                     shell.wheel_state_malformed += 1;
                     shell.last_rejection = format!("{}: undecodable message: {e}", t.wheel_state);
@@ -197,7 +268,13 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
                 None => break,
             },
             Some((key, outcome)) = sim_rx.recv() => ctl.on_simulated(now_ns(), &key, outcome),
-            _ = pwm_tick.tick() => ctl.tick(now_ns()),
+            _ = pwm_tick.tick() => {
+                if let Err(e) = reconfig_pub.maintain() {
+                    shell.publish_errors += 1;
+                    tracing::warn!("{}: {e:#}", t.wheel_reconfig);
+                }
+                ctl.tick(now_ns())
+            }
             _ = diag_tick.tick() => {
                 let d = diagnostics(&ctl, &mut shell, &table, &cfg, &fqn);
                 if let Err(e) = diag_pub.publish(d) {
@@ -211,7 +288,6 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         };
         let decided = step.reconfig.is_some();
         handle(
-            &mut node,
             &mut reconfig_pub,
             &pwm_pub,
             step,
@@ -222,8 +298,8 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
             cfg.simulation_budget_s,
             &t.wheel_reconfig,
         );
-        if decided {
-            let us = started.elapsed().as_secs_f64() * 1e6;
+        if let (true, Some(t)) = (decided, arrived) {
+            let us = t.elapsed().as_secs_f64() * 1e6;
             shell.last_latency_us = us;
             shell.max_latency_us = shell.max_latency_us.max(us);
         }
@@ -242,7 +318,6 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
 
 #[allow(clippy::too_many_arguments)]
 fn handle(
-    node: &mut Node,
     reconfig_pub: &mut LatchedPublisher,
     pwm_pub: &Publisher<PwmSetpoint>,
     step: Step,
@@ -264,7 +339,7 @@ fn handle(
             r.source,
             r.reason
         );
-        if let Err(e) = reconfig_pub.publish(node, r) {
+        if let Err(e) = reconfig_pub.publish(r) {
             shell.publish_errors += 1;
             tracing::warn!("{reconfig_topic}: {e:#}");
         }
@@ -291,9 +366,9 @@ fn handle(
             tokio::time::sleep(Duration::from_secs_f64(budget_s)).await;
             flag.store(true, Ordering::Relaxed);
         });
-        tokio::task::spawn_blocking(move || {
+        let work = tokio::task::spawn_blocking(move || {
             let stop = || cancel.load(Ordering::Relaxed);
-            let outcome = match OnDemand::decide(
+            match OnDemand::decide(
                 sim.as_ref(),
                 &table.grid,
                 &table.candidates,
@@ -305,8 +380,14 @@ fn handle(
                 Ok(cell) => SimOutcome::Done(cell),
                 Err(Error::Cancelled(_)) => SimOutcome::TimedOut,
                 Err(e) => SimOutcome::Failed(e.to_string()),
-            };
-            let _ = tx.blocking_send((key, outcome));
+            }
+        });
+        // Always answer the controller, even if the simulation task dies.
+        tokio::spawn(async move {
+            let outcome = work
+                .await
+                .unwrap_or_else(|e| SimOutcome::Failed(format!("simulation task failed: {e}")));
+            let _ = tx.send((key, outcome)).await;
         });
     }
 }

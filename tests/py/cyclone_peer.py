@@ -150,12 +150,13 @@ def log(*a):
 
 
 class Peer:
-    def __init__(self, domain, ns):
+    def __init__(self, domain, ns, live_reader=True):
         self.ns = ns.rstrip("/")
         self.dp = DomainParticipant(domain)
         self.terrain_w = self.writer("terrain_class", TerrainClass)
         self.wheel_w = self.writer("wheel_state", WheelState)
-        self.reconfig_r = self.reader("wheel_reconfig", WheelReconfig, LATCHED)
+        # Without a live wheel_reconfig reader, decisions are seen on /diagnostics only.
+        self.reconfig_r = self.reader("wheel_reconfig", WheelReconfig, LATCHED) if live_reader else None
         self.pwm_r = self.reader("pwm_setpoint", PwmSetpoint, RELIABLE)
         self.diag_r = DataReader(self.dp, Topic(self.dp, "rt/diagnostics", DiagnosticArray), qos=RELIABLE)
         self.reconfigs = []
@@ -172,7 +173,7 @@ class Peer:
         return DataReader(self.dp, Topic(self.dp, self.name(topic), ty), qos=qos)
 
     def poll(self):
-        for s in self.reconfig_r.take(N=100):
+        for s in self.reconfig_r.take(N=100) if self.reconfig_r else []:
             if isinstance(s, WheelReconfig):
                 self.reconfigs.append(reconfig_dict(s))
         for s in self.pwm_r.take(N=100):
@@ -206,6 +207,9 @@ class Peer:
             while time.time() - t0 < period:
                 self.poll()
                 if any(r["terrain_key"] == key for r in self.reconfigs):
+                    return True
+                if self.reconfig_r is None and self.diags and \
+                        self.diags[-1].get("last_decision.terrain_key") == key:
                     return True
                 time.sleep(0.005)
         log(f"timed out waiting for {key}; got {[r['terrain_key'] for r in self.reconfigs]}")
@@ -245,9 +249,13 @@ def interop(p):
 def latejoin(p, domain):
     ok = [p.drive_until("dry_sand/flat"), p.drive_until("dry_sand/slope:10", slope=10.0),
           p.drive_until("dry_sand/slope:20", slope=20.0)]
-    time.sleep(0.5)
+    time.sleep(1.0)
     late_dp = DomainParticipant(domain)
-    r = DataReader(late_dp, Topic(late_dp, p.name("wheel_reconfig"), WheelReconfig), qos=LATCHED)
+    # Depth 10 on the reader, so that whatever the writer sends is seen (a depth-1 reader
+    # would hide extra samples by keeping only the newest).
+    deep = Qos(Policy.Reliability.Reliable(duration(seconds=1)), Policy.Durability.TransientLocal,
+               Policy.History.KeepLast(10), XCDR1)
+    r = DataReader(late_dp, Topic(late_dp, p.name("wheel_reconfig"), WheelReconfig), qos=deep)
     late = []
     end = time.time() + 4.0
     while time.time() < end:
@@ -296,7 +304,20 @@ def badinput(p, domain):
         if p.diags and p.diags[-1].get("last_decision.terrain_key") == "dry_sand/slope:10":
             break
         time.sleep(0.1)
-    return {"ok_first": ok_first, "ok_after": ok_after, "diagnostics": p.diags[-1] if p.diags else {},
+    counted = p.diags[-1] if p.diags else {}
+    # Flood: 2000 invalid messages as fast as possible, then good input must still work.
+    for _ in range(2000):
+        p.terrain(slope=math.nan)
+    ok_flood = p.drive_until("dry_sand/slope:20", slope=20.0)
+    p.diags.clear()
+    end = time.time() + 6.0
+    while time.time() < end:
+        p.poll()
+        if p.diags and p.diags[-1].get("last_decision.terrain_key") == "dry_sand/slope:20":
+            break
+        time.sleep(0.1)
+    return {"ok_first": ok_first, "ok_after": ok_after, "diagnostics": counted,
+            "ok_flood": ok_flood, "after_flood": p.diags[-1] if p.diags else {},
             "reconfigs": [r["terrain_key"] for r in p.reconfigs]}
 
 
@@ -346,10 +367,28 @@ def load(p, seconds, rate):
     return {"sent": n, "seconds": seconds, "diagnostics": p.diags[-1] if p.diags else {}}
 
 
+def ondemand(p):
+    """An unknown soil (estimated parameters far from every table soil) on a 7 degree slope,
+    until a SIMULATED (1) or FALLBACK (2) command arrives."""
+    sp = SoilParameters(n=0.9, kc=5000.0, kphi=3.0e6, cohesion_pa=2500.0, friction_angle_deg=35.0,
+                        shear_modulus_m=0.015, unit_weight_n_m3=15000.0)
+    p.drive_until("dry_sand/flat", timeout=20.0)
+    end = time.time() + 30.0
+    while time.time() < end:
+        p.wheel_state()
+        p.terrain("", 7.0, has_soil_parameters=True, soil_parameters=sp)
+        p.poll()
+        if any(r["source"] in (1, 2) for r in p.reconfigs) or \
+                (p.diags and p.diags[-1].get("last_decision.source") in ("SIMULATED", "FALLBACK")):
+            break
+        time.sleep(0.1)
+    return {"reconfigs": p.reconfigs, "diagnostics": p.diags[-1] if p.diags else {}}
+
+
 def main():
     mode, domain = sys.argv[1], int(sys.argv[2])
     ns = sys.argv[3] if len(sys.argv) > 3 else ""
-    p = Peer(domain, ns)
+    p = Peer(domain, ns, live_reader=os.environ.get("LIVE_READER", "1") == "1")
     if mode == "interop":
         out = interop(p)
     elif mode == "latejoin":
@@ -358,6 +397,8 @@ def main():
         out = badinput(p, domain)
     elif mode == "latency":
         out = latency(p, int(os.environ.get("LATENCY_SAMPLES", "200")))
+    elif mode == "ondemand":
+        out = ondemand(p)
     elif mode == "load":
         out = load(p, float(os.environ.get("LOAD_SECONDS", "180")), 100.0)
     else:
