@@ -189,7 +189,13 @@ fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
         let m = m.unwrap();
         *counts.entry(m.topic.to_string()).or_default() += 1;
         match &*m.topic {
-            "/wheel_reconfig" => reconfigs.push(m.decode::<WheelReconfig>().unwrap()),
+            // The node may deliver a command twice (writer swap): a repeat is not a new one.
+            "/wheel_reconfig" => {
+                let r = m.decode::<WheelReconfig>().unwrap();
+                if reconfigs.last() != Some(&r) {
+                    reconfigs.push(r);
+                }
+            }
             "/terrain_class" => {
                 let t = m.decode::<TerrainClass>().unwrap();
                 if soils_seen.last() != Some(&t.soil) {

@@ -1,5 +1,5 @@
 # Sample bag course: flat dry sand, then a 15° dry-sand incline to the end.
-# Table winners: dry_sand/flat r = 0.17 m, dry_sand/slope:15 r = 0.155 m.
+# Table winners: dry_sand/flat r = 0.17 m, dry_sand/slope:15 r = 0.15 m.
 name: dry_sand_slope
 segments:
   - start_m: -5.0

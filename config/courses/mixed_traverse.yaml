@@ -1,6 +1,6 @@
 # Sample bag course (several minutes at 0.1 m/s): soils and slopes change along the way.
-# Table winners: mars_simulant/flat 0.13 m, dry_sand/flat 0.17, dry_sand/slope:15 0.155,
-# clayey_soil/flat 0.17, clayey_soil/slope:10 0.15, mars_simulant/obstacle:0.1 0.16 m.
+# Table winners: mars_simulant/flat 0.13 m, dry_sand/flat 0.17, dry_sand/slope:15 0.15,
+# clayey_soil/flat 0.17, clayey_soil/slope:10 0.145, mars_simulant/obstacle:0.1 0.165 m.
 name: mixed_traverse
 segments:
   - start_m: -5.0

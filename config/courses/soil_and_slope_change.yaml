@@ -1,6 +1,6 @@
 # Closed-loop HIL course (tests/closed_loop.rs, bags/): the soil changes, then the slope.
 # Mars simulant flat (table winner r = 0.13 m), dry sand flat (0.17 m), then a 15° dry-sand
-# incline (0.155 m) that runs to the end. Front wheel starts near x = 1.1 m.
+# incline (0.15 m) that runs to the end. Front wheel starts near x = 1.1 m.
 name: soil_and_slope_change
 segments:
   - start_m: -5.0
