@@ -55,6 +55,10 @@ pub struct Args {
     /// Six wheel names (front, middle, rear; left then right), comma-separated.
     #[arg(long = "wheel-names", value_delimiter = ',')]
     pub wheel_names: Option<Vec<String>>,
+    /// pwm_setpoint subscription QoS: reliable or sensor_data (match the node's
+    /// qos.pwm_setpoint).
+    #[arg(long = "pwm-qos", default_value = "reliable", value_parser = ["reliable", "sensor_data"])]
+    pub pwm_qos: String,
     /// Print the final report as one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
@@ -85,6 +89,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     cfg.lookahead_m = args.lookahead;
     cfg.duration_s = args.duration;
     cfg.status_period_s = args.status_period;
+    if args.pwm_qos == "sensor_data" {
+        cfg.pwm_qos = params::InputQos::SensorData;
+    }
     if let Some(n) = &args.wheel_names {
         cfg.wheel_names = n.clone();
     }

@@ -18,6 +18,10 @@ pub struct Args {
     /// Stop after this many seconds.
     #[arg(long)]
     pub duration: Option<f64>,
+    /// Best-effort readers (ROS sensor-data QoS) for all topics but wheel_reconfig: needed
+    /// when a publisher is best effort (e.g. the node's qos.pwm_setpoint: sensor_data).
+    #[arg(long = "best-effort")]
+    pub best_effort: bool,
     /// Print a summary as one JSON object.
     #[arg(long)]
     pub json: bool,
@@ -30,13 +34,14 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let tokens = args.ros_args.clone().unwrap_or_default();
     let ros = params::parse_ros_args(&tokens)?;
     let domain = std::env::var("ROS_DOMAIN_ID").ok();
-    let cfg = RecordConfig::new(
+    let mut cfg = RecordConfig::new(
         args.out.clone(),
         &args.topics,
         &ros,
         domain.as_deref(),
         args.duration,
     )?;
+    cfg.best_effort = args.best_effort;
     let _ = tracing_subscriber::fmt()
         .with_env_filter(
             tracing_subscriber::EnvFilter::try_from_default_env()

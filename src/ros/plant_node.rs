@@ -18,7 +18,7 @@ use rand_chacha::ChaCha8Rng;
 use ros2_client::{Context, ContextOptions, Name, Node, NodeName, NodeOptions, Publisher};
 use serde::Serialize;
 
-use super::params::{self, RosArgs};
+use super::params::{self, InputQos, RosArgs};
 use super::qos;
 use crate::error::{Error, Result};
 use crate::msgs::{
@@ -74,6 +74,10 @@ pub struct PlantNodeConfig {
     pub status_period_s: f64,
     pub frame_id: String,
     pub wheel_names: Vec<String>,
+    /// `pwm_setpoint` subscription: match the node's `qos.pwm_setpoint` (a reliable reader
+    /// ignores a best-effort writer, SPEC §9).
+    #[serde(skip)]
+    pub pwm_qos: InputQos,
     pub topics: PlantTopics,
 }
 
@@ -131,6 +135,7 @@ impl PlantNodeConfig {
             status_period_s: 5.0,
             frame_id: "base_link".into(),
             wheel_names: DEFAULT_WHEEL_NAMES.iter().map(|s| s.to_string()).collect(),
+            pwm_qos: InputQos::Reliable,
         })
     }
 
@@ -353,8 +358,15 @@ impl HilPlant {
             .saturating_add((self.plant.time_s() * 1e9).round().max(0.0) as u64)
     }
 
+    /// Counts are kept by the caller; the first 20 rejections are logged, then every 100th
+    /// (a flood of bad commands must not flood the log).
     fn reject(&mut self, why: String) {
-        tracing::warn!("{why}");
+        let n = self.counters.wheel_reconfig_rejected
+            + self.counters.pwm_rejected
+            + self.counters.malformed;
+        if n <= 20 || n.is_multiple_of(100) {
+            tracing::warn!("{why} ({n} rejected so far)");
+        }
         self.counters.last_rejection = why;
     }
 
@@ -599,7 +611,8 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     let state_topic = topic::<WheelState>(&node, &t.wheel_state, &reliable)?;
     let terrain_topic = topic::<TerrainClass>(&node, &t.terrain_class, &reliable)?;
     let reconfig_topic = topic::<WheelReconfig>(&node, &t.wheel_reconfig, &qos::latched())?;
-    let pwm_topic = topic::<PwmSetpoint>(&node, &t.pwm_setpoint, &reliable)?;
+    let pwm_qos = qos::input(cfg.pwm_qos, 10);
+    let pwm_topic = topic::<PwmSetpoint>(&node, &t.pwm_setpoint, &pwm_qos)?;
     let state_pub = node
         .create_publisher::<WheelState>(&state_topic, Some(reliable.clone()))
         .map_err(|e| anyhow!("publishing {}: {e:?}", t.wheel_state))?;
@@ -619,7 +632,7 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
         .create_subscription::<WheelReconfig>(&reconfig_topic, Some(qos::latched()))
         .map_err(|e| anyhow!("subscribing {}: {e:?}", t.wheel_reconfig))?;
     let pwm_sub = node
-        .create_subscription::<PwmSetpoint>(&pwm_topic, Some(reliable.clone()))
+        .create_subscription::<PwmSetpoint>(&pwm_topic, Some(pwm_qos))
         .map_err(|e| anyhow!("subscribing {}: {e:?}", t.pwm_setpoint))?;
     let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
     let spin_task = tokio::spawn(async move {

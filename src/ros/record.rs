@@ -94,6 +94,9 @@ pub struct RecordConfig {
     /// Absolute topic names and their types.
     pub topics: Vec<(String, Kind)>,
     pub duration_s: Option<f64>,
+    /// Best-effort readers for every topic but `wheel_reconfig` (they also match reliable
+    /// writers; a reliable reader ignores best-effort ones, SPEC §9).
+    pub best_effort: bool,
 }
 
 impl RecordConfig {
@@ -160,6 +163,7 @@ impl RecordConfig {
             node_name,
             topics,
             duration_s,
+            best_effort: false,
         })
     }
 }
@@ -246,6 +250,10 @@ async fn serve(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
         let latched = *kind == Kind::WheelReconfig;
         let (dds_qos, bag_qos) = if latched {
             (qos::latched(), QosProfile::latched(1))
+        } else if cfg.best_effort {
+            let mut q = QosProfile::reliable(5);
+            q.reliability = 2;
+            (qos::sensor_data(), q)
         } else {
             (qos::ros_default(10), QosProfile::reliable(10))
         };
