@@ -14,9 +14,9 @@ use wheel_reconfig::msgs::{TerrainClass, WheelReconfig, WheelState};
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const BIN: &str = env!("CARGO_BIN_EXE_wheel-reconfig");
 
-/// Domains 221–232 (the node's DDS tests use 20–219).
+/// Domains 221–232 (the node's DDS tests use 20–219); offsets 0–3, one per test.
 fn domain(offset: u16) -> u16 {
-    221 + (std::process::id() % 6) as u16 * 2 + offset
+    221 + (std::process::id() % 3) as u16 * 4 + offset
 }
 
 struct Proc(Child);
@@ -273,7 +273,7 @@ fn plant_rejects_out_of_range_flags_naming_them() {
     assert!(err.contains("--label-noise"), "{err}");
     let out = Command::new(BIN)
         .args(["record", "--out", "/tmp/x.mcap", "--topics", "/odd_topic"])
-        .env("ROS_DOMAIN_ID", domain(1).to_string())
+        .env("ROS_DOMAIN_ID", "232")
         .output()
         .unwrap();
     assert!(!out.status.success());
@@ -362,4 +362,48 @@ fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
     }
     assert!(n > 0);
     assert_eq!(rj["messages"]["/rover/wheel_state"].as_u64(), Some(n));
+}
+
+/// Runs node (with `node_args`) + plant (with `plant_args`) for a few seconds and returns
+/// the plant's report.
+fn node_plant_report(d: u16, node_args: &[&str], plant_args: &[&str]) -> Value {
+    let dir = tempfile::tempdir().unwrap();
+    let table = Path::new(ROOT).join("config/lookup_table.yaml");
+    let mut args = vec![
+        "node".to_string(),
+        "--ros-args".into(),
+        "-p".into(),
+        format!("table_file:={}", table.display()),
+    ];
+    args.extend(s(node_args));
+    let mut node = spawn(&args, d, &dir.path().join("node.log"), None);
+    let json = dir.path().join("plant.json");
+    let mut pargs = s(&[
+        "plant",
+        "--course",
+        "config/courses/sandy_loam_bump.yaml",
+        "--json",
+        "--duration",
+        "6",
+    ]);
+    pargs.extend(s(plant_args));
+    let mut plant = spawn(&pargs, d, &dir.path().join("plant.log"), Some(&json));
+    assert!(wait_exit(&mut plant, Duration::from_secs(30)).success());
+    signal(&node, "-INT");
+    wait_exit(&mut node, Duration::from_secs(20));
+    serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap()
+}
+
+#[test]
+fn best_effort_pwm_reaches_the_plant_only_with_a_matching_reader() {
+    let be = ["-p", "qos.pwm_setpoint:=sensor_data"];
+    // SPEC §9: a reliable reader ignores a best-effort writer.
+    let mismatched = node_plant_report(domain(2), &be, &[]);
+    assert_eq!(mismatched["counters"]["pwm_applied"], 0, "{mismatched}");
+    let matched = node_plant_report(domain(3), &be, &["--pwm-qos", "sensor_data"]);
+    assert!(
+        matched["counters"]["pwm_applied"].as_u64().unwrap() > 20,
+        "{matched}"
+    );
+    assert!(matched["distance_m"].as_f64().unwrap() > 0.1, "{matched}");
 }
