@@ -14,9 +14,9 @@ use wheel_reconfig::msgs::{TerrainClass, WheelReconfig, WheelState};
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const BIN: &str = env!("CARGO_BIN_EXE_wheel-reconfig");
 
-/// Domains 221–232 (the node's DDS tests use 20–219); offsets 0–3, one per test.
+/// Domains 221–232 (the node's DDS tests use 20–219); offsets 0–5, one per DDS run.
 fn domain(offset: u16) -> u16 {
-    221 + (std::process::id() % 3) as u16 * 4 + offset
+    221 + (std::process::id() % 2) as u16 * 6 + offset
 }
 
 struct Proc(Child);
@@ -365,8 +365,8 @@ fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
 }
 
 /// Runs node (with `node_args`) + plant (with `plant_args`) for a few seconds and returns
-/// the plant's report.
-fn node_plant_report(d: u16, node_args: &[&str], plant_args: &[&str]) -> Value {
+/// the plant's report and the node's log.
+fn node_plant_report(d: u16, node_args: &[&str], plant_args: &[&str]) -> (Value, String) {
     let dir = tempfile::tempdir().unwrap();
     let table = Path::new(ROOT).join("config/lookup_table.yaml");
     let mut args = vec![
@@ -391,19 +391,34 @@ fn node_plant_report(d: u16, node_args: &[&str], plant_args: &[&str]) -> Value {
     assert!(wait_exit(&mut plant, Duration::from_secs(30)).success());
     signal(&node, "-INT");
     wait_exit(&mut node, Duration::from_secs(20));
-    serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap()
+    let log = std::fs::read_to_string(dir.path().join("node.log")).unwrap();
+    (
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap(),
+        log,
+    )
 }
 
 #[test]
 fn best_effort_pwm_reaches_the_plant_only_with_a_matching_reader() {
     let be = ["-p", "qos.pwm_setpoint:=sensor_data"];
     // SPEC §9: a reliable reader ignores a best-effort writer.
-    let mismatched = node_plant_report(domain(2), &be, &[]);
+    let (mismatched, _) = node_plant_report(domain(2), &be, &[]);
     assert_eq!(mismatched["counters"]["pwm_applied"], 0, "{mismatched}");
-    let matched = node_plant_report(domain(3), &be, &["--pwm-qos", "sensor_data"]);
+    let (matched, _) = node_plant_report(domain(3), &be, &["--pwm-qos", "sensor_data"]);
     assert!(
         matched["counters"]["pwm_applied"].as_u64().unwrap() > 20,
         "{matched}"
     );
     assert!(matched["distance_m"].as_f64().unwrap() > 0.1, "{matched}");
+}
+
+#[test]
+fn injected_actuator_fault_makes_the_node_hold_and_say_so() {
+    // Fault from 1 s of plant time: the node sees FAULT in wheel_state and publishes HOLD.
+    let (report, log) = node_plant_report(domain(4), &[], &["--fault-at", "1.0"]);
+    assert_eq!(report["stopped_by"], "duration");
+    assert!(
+        log.contains("source 3 (actuator FAULT"),
+        "no HOLD on the fault:\n{log}"
+    );
 }

@@ -111,3 +111,36 @@ fn ground_truth_from_the_course_and_label_noise_rate() {
     );
     assert_eq!(some.counters.wrong_labels as f64, wrong);
 }
+
+#[test]
+fn injected_actuator_fault_holds_the_wheel_and_is_reported() {
+    let mut cfg = PlantNodeConfig::new(
+        Path::new(ROOT).join("config/courses/soil_and_slope_change.yaml"),
+        &RosArgs::default(),
+        None,
+    )
+    .unwrap();
+    cfg.fault_at_s = Some(0.2);
+    cfg.fault_for_s = Some(0.4);
+    let mut p = HilPlant::new(cfg, 0).unwrap();
+    p.on_reconfig(&reconfig(0.13));
+    let radius_at = |p: &mut HilPlant, until: f64| {
+        while p.plant().time_s() < until - 1e-9 {
+            p.step().unwrap();
+        }
+        p.step().unwrap();
+        let ws = p.wheel_state();
+        (ws.radius_m[0], ws.actuator_status[0])
+    };
+    // 0.01 m/s: 0.2 s of motion → 0.148 m, then held while faulted (0.2–0.6 s).
+    let (r1, s1) = radius_at(&mut p, 0.3);
+    assert!((r1 - 0.148).abs() < 1e-4, "{r1}");
+    assert_eq!(s1, WheelState::FAULT);
+    let (r2, s2) = radius_at(&mut p, 0.55);
+    assert!((r2 - r1).abs() < 1e-12);
+    assert_eq!(s2, WheelState::FAULT);
+    // Cleared at 0.6 s: moving again; 0.2 + 0.4 s of motion by 1.0 s → 0.144 m.
+    let (r3, s3) = radius_at(&mut p, 1.0);
+    assert_eq!(s3, WheelState::MOVING);
+    assert!((r3 - 0.144).abs() < 1e-4, "{r3}");
+}

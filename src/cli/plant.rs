@@ -49,6 +49,12 @@ pub struct Args {
     /// Stop after this much simulated time, s.
     #[arg(long)]
     pub duration: Option<f64>,
+    /// Inject a wheel-actuator fault from this plant time, s.
+    #[arg(long = "fault-at")]
+    pub fault_at: Option<f64>,
+    /// Clear the injected fault after this long, s (default: never).
+    #[arg(long = "fault-for", requires = "fault_at")]
+    pub fault_for: Option<f64>,
     /// Status line period, wall seconds.
     #[arg(long = "status-period", default_value_t = 5.0)]
     pub status_period: f64,
@@ -89,6 +95,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     cfg.lookahead_m = args.lookahead;
     cfg.duration_s = args.duration;
     cfg.status_period_s = args.status_period;
+    cfg.fault_at_s = args.fault_at;
+    cfg.fault_for_s = args.fault_for;
     if args.pwm_qos == "sensor_data" {
         cfg.pwm_qos = params::InputQos::SensorData;
     }

@@ -72,6 +72,10 @@ pub struct PlantNodeConfig {
     pub duration_s: Option<f64>,
     /// Status line period, wall seconds.
     pub status_period_s: f64,
+    /// Actuator fault injection: faulted from this plant time (s) …
+    pub fault_at_s: Option<f64>,
+    /// … for this long (s; `None`: until the end).
+    pub fault_for_s: Option<f64>,
     pub frame_id: String,
     pub wheel_names: Vec<String>,
     /// `pwm_setpoint` subscription: match the node's `qos.pwm_setpoint` (a reliable reader
@@ -133,6 +137,8 @@ impl PlantNodeConfig {
             lookahead_m: 0.5,
             duration_s: None,
             status_period_s: 5.0,
+            fault_at_s: None,
+            fault_for_s: None,
             frame_id: "base_link".into(),
             wheel_names: DEFAULT_WHEEL_NAMES.iter().map(|s| s.to_string()).collect(),
             pwm_qos: InputQos::Reliable,
@@ -158,6 +164,12 @@ impl PlantNodeConfig {
         check("--status-period", self.status_period_s, 0.1, 3600.0)?;
         if let Some(d) = self.duration_s {
             check("--duration", d, 1e-3, 1e7)?;
+        }
+        if let Some(t) = self.fault_at_s {
+            check("--fault-at", t, 0.0, 1e7)?;
+        }
+        if let Some(t) = self.fault_for_s {
+            check("--fault-for", t, 1e-3, 1e7)?;
         }
         if self.wheel_names.len() != WHEEL_POSITION.len() {
             return Err(cfg_err(
@@ -458,9 +470,26 @@ impl HilPlant {
         Ok(out)
     }
 
-    /// Advances one plant step.
+    /// Advances one plant step, applying the fault schedule (`fault_at_s`, `fault_for_s`).
     pub fn step(&mut self) -> Result<()> {
-        self.plant.step().map(|_| ())
+        self.plant.step()?;
+        if let Some(at) = self.cfg.fault_at_s {
+            let t = self.plant.time_s();
+            let end = self.cfg.fault_for_s.map_or(f64::INFINITY, |d| at + d);
+            let faulted = t >= at && t < end;
+            if faulted != (self.plant.actuator().status() == ActuatorStatus::Fault) {
+                self.plant.set_actuator_fault(faulted);
+                tracing::warn!(
+                    "plant t = {t:.2} s: wheel actuator {}",
+                    if faulted {
+                        "FAULT injected"
+                    } else {
+                        "fault cleared"
+                    }
+                );
+            }
+        }
+        Ok(())
     }
 
     /// The six-wheel `wheel_state` (modelled side mirrored).
