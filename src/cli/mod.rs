@@ -10,6 +10,8 @@ pub mod node;
 pub mod optimize;
 pub mod output;
 pub mod replay;
+pub mod plant;
+pub mod record;
 pub mod simulate;
 pub mod soils;
 pub mod table;
@@ -43,6 +45,10 @@ pub enum Command {
     Replay(Box<replay::Args>),
     /// The onboard ROS 2 node (`--ros-args` as in ROS 2; `--check` resolves and exits).
     Node(node::Args),
+    /// HIL plant node: the rover model in (a multiple of) real time over DDS.
+    Plant(Box<plant::Args>),
+    /// Record the node's and plant's topics over DDS into a rosbag2 MCAP.
+    Record(record::Args),
 }
 
 /// Runs the command line and maps errors to exit codes (1: bad input or failed run).
@@ -57,6 +63,8 @@ pub fn main() -> ExitCode {
         Command::Bag(c) => bag::run(c),
         Command::Replay(a) => replay::run(a),
         Command::Node(a) => node::run(a),
+        Command::Plant(a) => plant::run(a),
+        Command::Record(a) => record::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
