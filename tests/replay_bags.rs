@@ -333,7 +333,10 @@ fn shipped_sample_folder_replays() {
     let dirs = std::fs::read_dir(format!("{ROOT}/bags"))
         .unwrap()
         .flatten()
-        .filter(|e| e.path().join("metadata.yaml").exists())
+        .filter(|e| {
+            let p = e.path();
+            p.join("metadata.yaml").exists() || p.extension().is_some_and(|x| x == "mcap")
+        })
         .count();
     assert_eq!(s["bags"].as_u64(), Some(dirs as u64));
     assert_eq!(s["failed"].as_u64(), Some(0));
