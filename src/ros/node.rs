@@ -10,16 +10,16 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use anyhow::{anyhow, Context as _};
 use futures::StreamExt;
-use ros2_client::{Context, ContextOptions, Name, Node, NodeName, NodeOptions, Publisher};
+use ros2_client::{Context, Publisher};
 use tokio::sync::mpsc;
 
 use super::params::NodeConfig;
-use super::qos;
+use super::{dds, qos};
 use crate::control::{Controller, Request, SimOutcome, Step};
 use crate::error::Error;
 use crate::msgs::{
-    DiagnosticArray, DiagnosticStatus, Header, KeyValue, PwmSetpoint, RosMessage, TerrainClass,
-    WheelReconfig, WheelState,
+    DiagnosticArray, DiagnosticStatus, Header, KeyValue, PwmSetpoint, TerrainClass, WheelReconfig,
+    WheelState,
 };
 use crate::table::{
     CandidateSimulator, OnDemand, OnDemandKey, PlantSimulator, SteadyStateSimulator, Table,
@@ -54,16 +54,6 @@ fn simulator_for(table: &Table) -> Option<Arc<dyn CandidateSimulator + Send>> {
             .map(|p| Arc::new(p) as Arc<dyn CandidateSimulator + Send>),
         _ => None,
     }
-}
-
-fn topic<M: RosMessage>(
-    node: &Node,
-    name: &str,
-    qos: &ros2_client::QosProfile,
-) -> anyhow::Result<rustdds::Topic> {
-    let n = Name::parse(name).map_err(|e| anyhow!("topic name '{name}': {e:?}"))?;
-    node.create_topic(&n, M::message_type_name(), qos)
-        .map_err(|e| anyhow!("cannot create topic {name}: {e:?}"))
 }
 
 /// `wheel_reconfig` publisher. RustDDS keeps a transient-local writer's whole history until
@@ -164,11 +154,7 @@ pub fn run(cfg: NodeConfig) -> anyhow::Result<()> {
                 cfg.table_file.display()
             )
         })?;
-    let rt = tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(2)
-        .enable_all()
-        .build()
-        .context("starting the tokio runtime")?;
+    let rt = dds::runtime()?;
     rt.block_on(serve(cfg, Arc::new(table)))
 }
 
@@ -177,23 +163,17 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
     let mut sigint = signal(SignalKind::interrupt()).context("SIGINT handler")?;
     let mut sigterm = signal(SignalKind::terminate()).context("SIGTERM handler")?;
 
-    let context = Context::with_options(ContextOptions::new().domain_id(cfg.domain_id))
-        .map_err(|e| anyhow!("DDS participant on domain {}: {e:?}", cfg.domain_id))?;
-    let node_name = NodeName::new(&cfg.namespace, &cfg.node_name)
-        .map_err(|e| anyhow!("node name {}/{}: {e:?}", cfg.namespace, cfg.node_name))?;
-    let mut node = context
-        .new_node(node_name, NodeOptions::new().enable_rosout(false))
-        .map_err(|e| anyhow!("creating the node: {e:?}"))?;
+    let (context, mut node) = dds::participant(cfg.domain_id, &cfg.namespace, &cfg.node_name)?;
     let t = &cfg.topics;
     let terrain_qos = qos::input(cfg.terrain_qos, cfg.qos_depth);
     let wheel_qos = qos::input(cfg.wheel_state_qos, cfg.qos_depth);
     let pwm_qos = qos::input(cfg.pwm_qos, cfg.qos_depth);
     let diag_qos = qos::ros_default(cfg.qos_depth);
-    let terrain_topic = topic::<TerrainClass>(&node, &t.terrain_class, &terrain_qos)?;
-    let wheel_topic = topic::<WheelState>(&node, &t.wheel_state, &wheel_qos)?;
-    let reconfig_topic = topic::<WheelReconfig>(&node, &t.wheel_reconfig, &qos::latched())?;
-    let pwm_topic = topic::<PwmSetpoint>(&node, &t.pwm_setpoint, &pwm_qos)?;
-    let diag_topic = topic::<DiagnosticArray>(&node, &t.diagnostics, &diag_qos)?;
+    let terrain_topic = dds::topic::<TerrainClass>(&node, &t.terrain_class, &terrain_qos)?;
+    let wheel_topic = dds::topic::<WheelState>(&node, &t.wheel_state, &wheel_qos)?;
+    let reconfig_topic = dds::topic::<WheelReconfig>(&node, &t.wheel_reconfig, &qos::latched())?;
+    let pwm_topic = dds::topic::<PwmSetpoint>(&node, &t.pwm_setpoint, &pwm_qos)?;
+    let diag_topic = dds::topic::<DiagnosticArray>(&node, &t.diagnostics, &diag_qos)?;
     let terrain_sub = node
         .create_subscription::<TerrainClass>(&terrain_topic, Some(terrain_qos))
         .map_err(|e| anyhow!("subscribing {}: {e:?}", t.terrain_class))?;

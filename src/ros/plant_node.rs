@@ -15,11 +15,11 @@ use anyhow::{anyhow, Context as _};
 use futures::StreamExt;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use ros2_client::{Context, ContextOptions, Name, Node, NodeName, NodeOptions, Publisher};
+use ros2_client::Publisher;
 use serde::Serialize;
 
 use super::params::{self, InputQos, RosArgs};
-use super::qos;
+use super::{dds, qos};
 use crate::error::{Error, Result};
 use crate::msgs::{
     check_lengths, Clock, Header, PwmSetpoint, RosMessage, TerrainClass, Time, Validate,
@@ -595,16 +595,6 @@ fn wall_ns() -> u64 {
         .unwrap_or(0)
 }
 
-fn topic<M: RosMessage>(
-    node: &Node,
-    name: &str,
-    qos: &ros2_client::QosProfile,
-) -> anyhow::Result<rustdds::Topic> {
-    let n = Name::parse(name).map_err(|e| anyhow!("topic name '{name}': {e:?}"))?;
-    node.create_topic(&n, M::message_type_name(), qos)
-        .map_err(|e| anyhow!("cannot create topic {name}: {e:?}"))
-}
-
 fn publish<M: RosMessage>(p: &Publisher<M>, m: M, errors: &mut u64, name: &str) {
     if let Err(e) = p.publish(m) {
         *errors += 1;
@@ -616,11 +606,7 @@ fn publish<M: RosMessage>(p: &Publisher<M>, m: M, errors: &mut u64, name: &str) 
 pub fn run(cfg: PlantNodeConfig) -> anyhow::Result<PlantReport> {
     let hil = HilPlant::new(cfg.clone(), wall_ns())
         .with_context(|| format!("starting the plant on course {}", cfg.course.display()))?;
-    let rt = tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(2)
-        .enable_all()
-        .build()
-        .context("starting the tokio runtime")?;
+    let rt = dds::runtime()?;
     rt.block_on(serve(cfg, hil))
 }
 
@@ -628,20 +614,15 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     use tokio::signal::unix::{signal, SignalKind};
     let mut sigint = signal(SignalKind::interrupt()).context("SIGINT handler")?;
     let mut sigterm = signal(SignalKind::terminate()).context("SIGTERM handler")?;
-    let context = Context::with_options(ContextOptions::new().domain_id(cfg.domain_id))
-        .map_err(|e| anyhow!("DDS participant on domain {}: {e:?}", cfg.domain_id))?;
-    let node_name = NodeName::new(&cfg.namespace, &cfg.node_name)
-        .map_err(|e| anyhow!("node name {}/{}: {e:?}", cfg.namespace, cfg.node_name))?;
-    let mut node = context
-        .new_node(node_name, NodeOptions::new().enable_rosout(false))
-        .map_err(|e| anyhow!("creating the node: {e:?}"))?;
+    // The participant lives as long as this scope.
+    let (_context, mut node) = dds::participant(cfg.domain_id, &cfg.namespace, &cfg.node_name)?;
     let t = &cfg.topics;
     let reliable = qos::ros_default(10);
-    let state_topic = topic::<WheelState>(&node, &t.wheel_state, &reliable)?;
-    let terrain_topic = topic::<TerrainClass>(&node, &t.terrain_class, &reliable)?;
-    let reconfig_topic = topic::<WheelReconfig>(&node, &t.wheel_reconfig, &qos::latched())?;
+    let state_topic = dds::topic::<WheelState>(&node, &t.wheel_state, &reliable)?;
+    let terrain_topic = dds::topic::<TerrainClass>(&node, &t.terrain_class, &reliable)?;
+    let reconfig_topic = dds::topic::<WheelReconfig>(&node, &t.wheel_reconfig, &qos::latched())?;
     let pwm_qos = qos::input(cfg.pwm_qos, 10);
-    let pwm_topic = topic::<PwmSetpoint>(&node, &t.pwm_setpoint, &pwm_qos)?;
+    let pwm_topic = dds::topic::<PwmSetpoint>(&node, &t.pwm_setpoint, &pwm_qos)?;
     let state_pub = node
         .create_publisher::<WheelState>(&state_topic, Some(reliable.clone()))
         .map_err(|e| anyhow!("publishing {}: {e:?}", t.wheel_state))?;
@@ -649,7 +630,7 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
         .create_publisher::<TerrainClass>(&terrain_topic, Some(reliable.clone()))
         .map_err(|e| anyhow!("publishing {}: {e:?}", t.terrain_class))?;
     let clock_pub = if cfg.clock {
-        let ct = topic::<Clock>(&node, &t.clock, &reliable)?;
+        let ct = dds::topic::<Clock>(&node, &t.clock, &reliable)?;
         Some(
             node.create_publisher::<Clock>(&ct, Some(reliable.clone()))
                 .map_err(|e| anyhow!("publishing {}: {e:?}", t.clock))?,

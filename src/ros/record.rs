@@ -7,13 +7,13 @@ use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 use anyhow::{anyhow, Context as _};
 use futures::StreamExt;
-use ros2_client::{Context, ContextOptions, Name, Node, NodeName, NodeOptions};
+use ros2_client::{Name, Node};
 use serde::Serialize;
 use tokio::sync::mpsc;
 
 use super::params::RosArgs;
 use super::plant_node::{names, remapped};
-use super::qos;
+use super::{dds, qos};
 use crate::bag::{BagWriter, QosProfile, WriterOptions};
 use crate::error::{Error, Result};
 use crate::msgs::{
@@ -222,11 +222,7 @@ fn subscribe<M: RosMessage + 'static>(
 
 /// Records until SIGINT/SIGTERM or the duration; the bag is complete when this returns.
 pub fn run(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
-    let rt = tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(2)
-        .enable_all()
-        .build()
-        .context("starting the tokio runtime")?;
+    let rt = dds::runtime()?;
     let local = tokio::task::LocalSet::new();
     rt.block_on(local.run_until(serve(cfg)))
 }
@@ -237,13 +233,8 @@ async fn serve(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
     let mut sigterm = signal(SignalKind::terminate()).context("SIGTERM handler")?;
     let mut writer = BagWriter::create(&cfg.out, WriterOptions::default())
         .with_context(|| format!("creating bag {}", cfg.out.display()))?;
-    let context = Context::with_options(ContextOptions::new().domain_id(cfg.domain_id))
-        .map_err(|e| anyhow!("DDS participant on domain {}: {e:?}", cfg.domain_id))?;
-    let node_name = NodeName::new(&cfg.namespace, &cfg.node_name)
-        .map_err(|e| anyhow!("node name {}/{}: {e:?}", cfg.namespace, cfg.node_name))?;
-    let mut node = context
-        .new_node(node_name, NodeOptions::new().enable_rosout(false))
-        .map_err(|e| anyhow!("creating the node: {e:?}"))?;
+    // The participant lives as long as this scope.
+    let (_context, mut node) = dds::participant(cfg.domain_id, &cfg.namespace, &cfg.node_name)?;
     let (tx, mut rx) = mpsc::channel::<Received>(4096);
     let mut ids = Vec::new();
     for (i, (name, kind)) in cfg.topics.iter().enumerate() {
