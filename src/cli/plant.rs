@@ -104,13 +104,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         cfg.wheel_names = n.clone();
     }
     cfg.validate()?;
-    let _ = tracing_subscriber::fmt()
-        .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info")),
-        )
-        .with_writer(std::io::stderr)
-        .try_init();
+    super::output::init_logging();
     let report = plant_node::run(cfg)?;
     if args.json {
         crate::cli::output::print_json(&report)?;

@@ -42,13 +42,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         args.duration,
     )?;
     cfg.best_effort = args.best_effort;
-    let _ = tracing_subscriber::fmt()
-        .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env()
-                .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info")),
-        )
-        .with_writer(std::io::stderr)
-        .try_init();
+    super::output::init_logging();
     let report = record::run(cfg)?;
     if args.json {
         let messages: serde_json::Map<String, serde_json::Value> = report
