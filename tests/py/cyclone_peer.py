@@ -21,7 +21,7 @@ os.environ["CYCLONEDDS_URI"] = (
 )
 
 import cyclonedds.idl.annotations as annotate  # noqa: E402
-from cyclonedds.core import Policy, Qos  # noqa: E402
+from cyclonedds.core import InstanceState, Policy, Qos, ReadCondition, SampleState, ViewState, WaitSet  # noqa: E402
 from cyclonedds.domain import DomainParticipant  # noqa: E402
 from cyclonedds.idl import IdlStruct  # noqa: E402
 from cyclonedds.idl.types import float32, float64, int32, sequence, uint8, uint32  # noqa: E402
@@ -324,6 +324,8 @@ def badinput(p, domain):
 def latency(p, n):
     """Round trips terrain_class -> wheel_reconfig; alternates slopes so each message decides."""
     p.drive_until("dry_sand/flat")
+    waitset = WaitSet(p.dp)
+    waitset.attach(ReadCondition(p.reconfig_r, ViewState.Any | InstanceState.Any | SampleState.NotRead))
     samples = []
     keys = [("dry_sand/slope:20", 20.0), ("dry_sand/flat", 0.0)]
     for i in range(n):
@@ -332,12 +334,13 @@ def latency(p, n):
         t0 = time.perf_counter()
         p.terrain("dry_sand", slope)
         got = False
-        while time.perf_counter() - t0 < 1.0:
+        # Block on a wait set rather than spin: a spinning peer takes a whole core from the
+        # node on this 2-core machine and the measurement becomes one of the scheduler.
+        while not got and time.perf_counter() - t0 < 1.0:
+            waitset.wait(duration(milliseconds=50))
             for s in p.reconfig_r.take(N=10):
                 if isinstance(s, WheelReconfig) and s.terrain_key == key:
                     got = True
-            if got:
-                break
         if got:
             samples.append((time.perf_counter() - t0) * 1e3)
         p.wheel_state()
