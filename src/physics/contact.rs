@@ -173,6 +173,17 @@ impl StressModel {
         self.n
     }
 
+    /// σ (4.9) in the front region θm ≤ θ ≤ θf, from cos θ.
+    #[inline]
+    fn front_sigma(&self, cos_t: f64) -> f64 {
+        let base = cos_t - self.cos_f;
+        if base > 0.0 {
+            self.k_rn * base.powf(self.n)
+        } else {
+            0.0
+        }
+    }
+
     /// [cos θ* − cos θf]^n of (4.9), θ* the angle mapped into the front region.
     #[inline]
     fn sinkage_shape(&self, theta: f64) -> f64 {
@@ -233,27 +244,35 @@ pub fn shear_stress(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64, the
 
 /// Drawbar pull, vertical force and resistive torque of a rigid wheel (4.12–4.14) for the
 /// given contact angles and slip, by Gauss–Legendre quadrature on [θr, θm] and [θm, θf].
+///
+/// The rear region of (4.9) maps θ ∈ [θr, θm] linearly onto [θf, θm], which takes the rear
+/// segment's node i to the front segment's node ORDER − 1 − i: the rear normal stresses are
+/// the front ones in reverse order, so σ is computed once per node pair.
 pub fn rigid_forces(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64) -> WheelForces {
     if a.entry_rad <= a.exit_rad {
         return WheelForces::default();
     }
     let m = StressModel::new(soil, wheel.radius_m, wheel.width_m, a, slip);
+    let a = m.angles();
     let (mut fx, mut fz, mut t) = (0.0, 0.0, 0.0);
-    let mut segment = |lo: f64, hi: f64| {
-        if hi > lo {
-            quadrature::for_each_node(lo, hi, |theta, w| {
-                let (sin_t, cos_t) = theta.sin_cos();
-                let sigma = m.sigma(theta);
-                let tau = m.tau(theta, sin_t, sigma);
-                fx += w * (tau * cos_t - sigma * sin_t);
-                fz += w * (tau * sin_t + sigma * cos_t);
-                t += w * tau;
-            });
-        }
+    let mut add = |theta: f64, w: f64, sin_t: f64, cos_t: f64, sigma: f64| {
+        let tau = m.tau(theta, sin_t, sigma);
+        fx += w * (tau * cos_t - sigma * sin_t);
+        fz += w * (tau * sin_t + sigma * cos_t);
+        t += w * tau;
     };
-    let mid = a.max_stress_rad.clamp(a.exit_rad, a.entry_rad);
-    segment(a.exit_rad, mid);
-    segment(mid, a.entry_rad);
+    let mut front = [0.0; quadrature::ORDER];
+    quadrature::for_each_node_indexed(a.max_stress_rad, a.entry_rad, |i, theta, w| {
+        let (sin_t, cos_t) = theta.sin_cos();
+        front[i] = m.front_sigma(cos_t);
+        add(theta, w, sin_t, cos_t, front[i]);
+    });
+    if a.max_stress_rad > a.exit_rad {
+        quadrature::for_each_node_indexed(a.exit_rad, a.max_stress_rad, |i, theta, w| {
+            let (sin_t, cos_t) = theta.sin_cos();
+            add(theta, w, sin_t, cos_t, front[quadrature::ORDER - 1 - i]);
+        });
+    }
     let (r, b) = (wheel.radius_m, wheel.width_m);
     WheelForces {
         drawbar_pull_n: r * b * fx,
