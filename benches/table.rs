@@ -29,21 +29,18 @@ fn benches(c: &mut Criterion) {
     let soil = Soil::builtin("dry_sand").expect("soil");
     let mut g = c.benchmark_group("slow");
     g.sample_size(10).measurement_time(Duration::from_secs(10));
-    g.bench_function(
-        format!("on_demand_decision_{}_9_candidates_slope_12.5", table.model),
-        |b| {
-            b.iter(|| {
-                OnDemand::decide(
-                    sim.as_ref(),
-                    &grid,
-                    &cands,
-                    &soil,
-                    TerrainKind::Slope { slope_deg: 12.5 },
-                    &|| false,
-                )
-            })
-        },
-    );
+    // The headline case (a slope between grid points), a bump at the grid's largest
+    // obstacle and a descent (outside the grid).
+    for (label, terrain) in [
+        ("slope_12.5", TerrainKind::Slope { slope_deg: 12.5 }),
+        ("bump_0.2", TerrainKind::Obstacle { height_m: 0.2 }),
+        ("slope_-10", TerrainKind::Slope { slope_deg: -10.0 }),
+    ] {
+        g.bench_function(
+            format!("on_demand_decision_{}_9_candidates_{label}", table.model),
+            |b| b.iter(|| OnDemand::decide(sim.as_ref(), &grid, &cands, &soil, terrain, &|| false)),
+        );
+    }
     g.bench_function(
         format!("build_shipped_table_{}_2_threads", table.model),
         |b| b.iter(|| build(&grid, sim.as_ref(), 2, &|| {})),

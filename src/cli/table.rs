@@ -5,9 +5,10 @@ use serde::Serialize;
 use std::path::PathBuf;
 
 use super::output::{print_json, print_table};
+use crate::physics::Soil;
 use crate::table::{
-    build, metrics_csv, run_count, score, winner, CandidateSimulator, Grid, PlantSimulator, Query,
-    SteadyStateSimulator, Table, Weights,
+    build, metrics_csv, run_count, score, soil_distance, winner, CandidateSimulator, Cell, Grid,
+    Miss, OnDemand, OnDemandKey, PlantSimulator, Query, SteadyStateSimulator, Table, Weights,
 };
 
 /// Subcommands of `table`.
@@ -78,7 +79,9 @@ pub struct LookupArgs {
     /// Table file.
     #[arg(long, default_value = "config/lookup_table.yaml")]
     pub table: PathBuf,
-    /// Soil class label, e.g. `sandy_loam`.
+    /// Soil: a soil label of the table (e.g. `sandy_loam`), or estimated parameters as a
+    /// built-in soil name or soil YAML file, matched to the nearest table soil within the
+    /// table's threshold as the node does.
     #[arg(long)]
     pub soil: String,
     /// Slope, degrees (positive uphill).
@@ -87,6 +90,11 @@ pub struct LookupArgs {
     /// Obstacle height, m.
     #[arg(long, default_value_t = 0.0)]
     pub obstacle: f64,
+    /// On a miss the node would simulate (terrain outside the grid, unmatched soil), run that
+    /// on-demand simulation here with the table's model, run and weights, and report it.
+    #[arg(long)]
+    pub simulate: bool,
+    /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
 }
@@ -349,56 +357,203 @@ fn run_show(a: &ShowArgs) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// How `--soil` was resolved when it is not a soil label of the table.
+#[derive(Debug, Serialize)]
+struct SoilMatch {
+    /// The estimate's name (from the built-in or the file).
+    estimate: String,
+    /// The table soil it was matched to, if within the threshold.
+    matched: Option<String>,
+    /// Normalised distance to the nearest table soil, and the table's threshold.
+    distance: f64,
+    nearest: String,
+    threshold: f64,
+}
+
+#[derive(Debug, Serialize)]
+struct Answer {
+    /// `table`, `simulated` (on demand) or `none`.
+    source: &'static str,
+    /// The soil decided with: a table soil, or the estimate (prefixed `estimated:`).
+    soil: String,
+    soil_match: Option<SoilMatch>,
+    terrain_key: Option<String>,
+    radius_m: Option<f64>,
+    width_m: Option<f64>,
+    expected_slip: Option<f64>,
+    expected_power_w: Option<f64>,
+    expected_egp_pa: Option<f64>,
+    /// Wall time of the on-demand simulation, ms.
+    simulated_ms: Option<f64>,
+    reason: String,
+}
+
+/// The soil `--soil` stands for, as the node resolves a terrain's soil.
+fn lookup_soil(t: &Table, arg: &str) -> anyhow::Result<(Soil, Option<SoilMatch>)> {
+    if let Some(s) = t.soil(arg) {
+        return Ok((s.clone(), None));
+    }
+    let known: Vec<&str> = t.soils.iter().map(|s| s.name.as_str()).collect();
+    let estimate = Soil::resolve(arg).with_context(|| {
+        format!(
+            "--soil {arg}: not a soil of the table ({}), nor a built-in soil or soil file",
+            known.join(", ")
+        )
+    })?;
+    let nearest = t
+        .soils
+        .iter()
+        .map(|s| (s, soil_distance(s, &estimate)))
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    let (nearest, distance) = match nearest {
+        Some((s, d)) => (s.name.clone(), d),
+        None => (String::new(), f64::INFINITY),
+    };
+    let matched = t.match_soil(&estimate).map(|(s, _)| s.clone());
+    let info = SoilMatch {
+        estimate: estimate.name.clone(),
+        matched: matched.as_ref().map(|s| s.name.clone()),
+        distance,
+        nearest,
+        threshold: t.soil_match_threshold,
+    };
+    let soil = matched.unwrap_or_else(|| Soil {
+        name: format!("estimated:{}", estimate.name),
+        ..estimate
+    });
+    Ok((soil, Some(info)))
+}
+
+fn answer_from(
+    source: &'static str,
+    soil: &Soil,
+    cell: &Cell,
+    t: &Table,
+    candidate: usize,
+    reason: String,
+) -> Answer {
+    let cand = t.candidates.get(candidate);
+    let m = cell.metrics.get(candidate);
+    Answer {
+        source,
+        soil: soil.name.clone(),
+        soil_match: None,
+        terrain_key: Some(cell.key()),
+        radius_m: cand.map(|c| c.radius_m),
+        width_m: cand.map(|c| c.width_m),
+        expected_slip: m.map(|m| m.slip),
+        expected_power_w: m.map(|m| m.power_w),
+        expected_egp_pa: m.map(|m| m.egp_pa),
+        simulated_ms: None,
+        reason,
+    }
+}
+
+fn no_answer(soil: &Soil, terrain_key: Option<String>, reason: String) -> Answer {
+    Answer {
+        source: "none",
+        soil: soil.name.clone(),
+        soil_match: None,
+        terrain_key,
+        radius_m: None,
+        width_m: None,
+        expected_slip: None,
+        expected_power_w: None,
+        expected_egp_pa: None,
+        simulated_ms: None,
+        reason,
+    }
+}
+
 fn run_lookup(a: &LookupArgs) -> anyhow::Result<()> {
+    if !(a.slope.is_finite() && a.slope.abs() <= 90.0) {
+        anyhow::bail!("--slope {}: must be a finite angle within ±90°", a.slope);
+    }
+    if !(a.obstacle.is_finite() && a.obstacle >= 0.0) {
+        anyhow::bail!(
+            "--obstacle {}: must be a finite height of at least 0 m",
+            a.obstacle
+        );
+    }
     let t = Table::load(&a.table, None)?;
+    let (soil, soil_match) = lookup_soil(&t, &a.soil)?;
     let q = Query {
-        soil: &a.soil,
+        soil: &soil.name,
         slope_deg: a.slope,
         obstacle_m: a.obstacle,
     };
-    #[derive(Serialize)]
-    struct Answer {
-        found: bool,
-        terrain_key: Option<String>,
-        radius_m: Option<f64>,
-        width_m: Option<f64>,
-        expected_slip: Option<f64>,
-        expected_power_w: Option<f64>,
-        expected_egp_pa: Option<f64>,
-        reason: String,
-    }
-    let answer = match t.lookup(&q, None, 0.0) {
-        Ok(hit) => {
-            let cell = t.cells.get(hit.cell);
-            let cand = t.candidates.get(hit.candidate);
-            let m = cell.and_then(|c| c.metrics.get(hit.candidate));
-            Answer {
-                found: true,
-                terrain_key: cell.map(|c| c.key()),
-                radius_m: cand.map(|c| c.radius_m),
-                width_m: cand.map(|c| c.width_m),
-                expected_slip: m.map(|m| m.slip),
-                expected_power_w: m.map(|m| m.power_w),
-                expected_egp_pa: m.map(|m| m.egp_pa),
-                reason: format!(
-                    "table cell {} (nearest grid point)",
-                    cell.map(|c| c.key()).unwrap_or_default()
-                ),
+    let mut answer = match t.lookup(&q, None, 0.0) {
+        Ok(hit) => match t.cells.get(hit.cell) {
+            Some(cell) => {
+                let reason = format!("table cell {} (nearest grid point)", cell.key());
+                answer_from("table", &soil, cell, &t, hit.candidate, reason)
             }
-        }
-        Err(miss) => Answer {
-            found: false,
-            terrain_key: None,
-            radius_m: None,
-            width_m: None,
-            expected_slip: None,
-            expected_power_w: None,
-            expected_egp_pa: None,
-            reason: format!("{miss}: the node would simulate the candidates on demand"),
+            None => anyhow::bail!("{}: look-up named a missing cell", a.table.display()),
         },
+        Err(Miss::NoViableCandidate(key)) => no_answer(
+            &soil,
+            Some(key.clone()),
+            format!("{key}: every candidate gets stuck in the table; the node holds"),
+        ),
+        Err(miss) if !a.simulate => no_answer(
+            &soil,
+            None,
+            format!(
+                "{miss}: the node would simulate the candidates on demand (--simulate runs it)"
+            ),
+        ),
+        Err(miss) => {
+            let terrain =
+                OnDemandKey::new(&soil, t.on_demand_terrain(a.slope, a.obstacle)).terrain();
+            let sim = simulator_by_name(&t.model)?;
+            let started = std::time::Instant::now();
+            let cell = OnDemand::decide(
+                sim.as_ref(),
+                &t.grid,
+                &t.candidates,
+                &soil,
+                terrain,
+                &|| false,
+            )
+            .with_context(|| format!("on-demand simulation of {} on {terrain}", soil.name))?;
+            let ms = started.elapsed().as_secs_f64() * 1e3;
+            let mut ans = match cell.winner {
+                Some(w) => answer_from(
+                    "simulated",
+                    &soil,
+                    &cell,
+                    &t,
+                    w,
+                    format!("simulated on demand ({miss}) with model '{}'", t.model),
+                ),
+                None => no_answer(
+                    &soil,
+                    Some(cell.key()),
+                    format!(
+                        "{}: every candidate gets stuck (simulated on demand); the node holds",
+                        cell.key()
+                    ),
+                ),
+            };
+            ans.simulated_ms = Some(ms);
+            ans
+        }
     };
+    answer.soil_match = soil_match;
     if a.json {
         return print_json(&answer);
+    }
+    if let Some(m) = &answer.soil_match {
+        match &m.matched {
+            Some(s) => println!(
+                "soil {} matched to table soil {s} (distance {:.3} ≤ {:.3})",
+                m.estimate, m.distance, m.threshold
+            ),
+            None => println!(
+                "soil {} matches no table soil (nearest {} at distance {:.3} > {:.3})",
+                m.estimate, m.nearest, m.distance, m.threshold
+            ),
+        }
     }
     match (answer.radius_m, answer.width_m) {
         (Some(r), Some(b)) => {
@@ -410,7 +565,14 @@ fn run_lookup(a: &LookupArgs) -> anyhow::Result<()> {
                 answer.expected_egp_pa.unwrap_or(f64::NAN)
             );
         }
-        _ => println!("no table entry — {}", answer.reason),
+        _ => println!("no choice — {}", answer.reason),
+    }
+    if let Some(ms) = answer.simulated_ms {
+        println!(
+            "simulated {} candidates × {} s in {ms:.0} ms",
+            t.candidates.len(),
+            t.grid.run.duration_s
+        );
     }
     Ok(())
 }

@@ -553,7 +553,9 @@ impl Controller {
             }
             Err(m) => m,
         };
-        let terrain = terrain_of(msg, &self.table);
+        let terrain = self
+            .table
+            .on_demand_terrain(msg.slope_deg, msg.obstacle_height_m);
         let key = OnDemandKey::new(soil, terrain);
         if let Some(cell) = self.cache.get(&key) {
             let Some(w) = cell.winner else {
@@ -880,32 +882,4 @@ fn same_size(a: &Candidate, b: &Candidate, tol: f64) -> bool {
 
 fn same_target(a: &Target, b: &Target) -> bool {
     same_size(&a.candidate, &b.candidate, 1e-9) && a.terrain_key == b.terrain_key
-}
-
-/// The terrain kind of a message for an on-demand run: an obstacle if one is reported (at
-/// least half the table's smallest obstacle), else the slope, else flat.
-fn terrain_of(msg: &TerrainClass, table: &Table) -> TerrainKind {
-    let min_obstacle = table
-        .grid
-        .obstacles_m
-        .iter()
-        .copied()
-        .filter(|h| *h > 0.0)
-        .fold(f64::INFINITY, f64::min);
-    let min_obstacle = if min_obstacle.is_finite() {
-        min_obstacle
-    } else {
-        0.01
-    };
-    if msg.obstacle_height_m >= 0.5 * min_obstacle {
-        TerrainKind::Obstacle {
-            height_m: msg.obstacle_height_m,
-        }
-    } else if msg.slope_deg != 0.0 {
-        TerrainKind::Slope {
-            slope_deg: msg.slope_deg,
-        }
-    } else {
-        TerrainKind::Flat
-    }
 }

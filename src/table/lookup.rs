@@ -343,6 +343,33 @@ impl Table {
             .filter(|(_, d)| *d <= self.soil_match_threshold)
     }
 
+    /// The terrain an on-demand simulation runs for a query (rule 2: an obstacle at least
+    /// half the smallest grid obstacle, otherwise the slope); [`super::OnDemandKey`] then
+    /// quantises it.
+    pub fn on_demand_terrain(&self, slope_deg: f64, obstacle_m: f64) -> TerrainKind {
+        let min_obstacle = self
+            .grid
+            .obstacles_m
+            .iter()
+            .copied()
+            .filter(|h| *h > 0.0)
+            .fold(f64::INFINITY, f64::min);
+        let min_obstacle = if min_obstacle.is_finite() {
+            min_obstacle
+        } else {
+            0.01
+        };
+        if obstacle_m >= 0.5 * min_obstacle {
+            TerrainKind::Obstacle {
+                height_m: obstacle_m,
+            }
+        } else if slope_deg != 0.0 {
+            TerrainKind::Slope { slope_deg }
+        } else {
+            TerrainKind::Flat
+        }
+    }
+
     /// A table soil by name.
     pub fn soil(&self, name: &str) -> Option<&Soil> {
         self.soils.iter().find(|s| s.name == name)
