@@ -1,7 +1,10 @@
 //! rosbag2 MCAP I/O against independent readers/writers (Python `mcap`, `mcap-ros2-support`,
 //! `rosbags`) and the third-party bags in `../shared/bags`, plus bad input.
 
+mod cli_support;
+
 use assert_cmd::Command;
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use wheel_reconfig::bag::{self, BagReader, BagWriter, QosProfile, WriterOptions};
 use wheel_reconfig::msgs::*;
@@ -15,27 +18,19 @@ fn python(args: &[&str]) -> serde_json::Value {
         .args(args)
         .output()
         .expect("python3 must be installed (tests/requirements.txt)");
-    assert!(
-        out.status.success(),
-        "bag_check.py {args:?} failed (install tests/requirements.txt): {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    cli_support::json_stdout(
+        &out,
+        &format!("bag_check.py {args:?} (install tests/requirements.txt)"),
+    )
 }
 
 fn cli_info(path: &Path) -> serde_json::Value {
-    let out = Command::cargo_bin("wheel-reconfig")
-        .unwrap()
-        .args(["bag", "info", "--json"])
-        .arg(path)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    cli_support::cli_json([
+        OsStr::new("bag"),
+        "info".as_ref(),
+        "--json".as_ref(),
+        path.as_os_str(),
+    ])
 }
 
 fn topic<'a>(info: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {

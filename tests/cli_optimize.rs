@@ -1,6 +1,8 @@
 //! `wheel-reconfig optimize` end to end: JSON fields and values (thesis Tables 3.4/3.5),
 //! table output, SVG plots, and bad input with exit code ≠ 0.
 
+mod cli_support;
+
 use assert_cmd::Command;
 use std::path::Path;
 
@@ -9,13 +11,7 @@ fn cmd() -> Command {
 }
 
 fn json(args: &[&str]) -> serde_json::Value {
-    let out = cmd().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    cli_support::cli_json(args)
 }
 
 fn num(v: &serde_json::Value, key: &str) -> f64 {

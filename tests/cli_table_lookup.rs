@@ -1,6 +1,8 @@
 //! `table lookup` end to end: estimated soils matched as the node matches them, on-demand
 //! simulation with the table's model and run, and the holds and errors the node would give.
 
+mod cli_support;
+
 use assert_cmd::Command;
 use serde_json::Value;
 use std::path::Path;
@@ -8,19 +10,7 @@ use std::path::Path;
 const SANDY_LOAM: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/config/soils/sandy_loam.yaml");
 
 fn lookup(args: &[&str]) -> Value {
-    let out = Command::cargo_bin("wheel-reconfig")
-        .unwrap()
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["table", "lookup", "--json"])
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    cli_support::cli_json(["table", "lookup", "--json"].iter().chain(args))
 }
 
 /// Sandy loam (thesis Table 4.3) renamed, with one line of its file replaced.

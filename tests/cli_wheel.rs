@@ -1,6 +1,8 @@
 //! `wheel-reconfig soils` and `wheel-reconfig wheel` end to end (assert_cmd), plus a property
 //! test of the rig over random in-range parameters.
 
+mod cli_support;
+
 use assert_cmd::Command;
 use proptest::prelude::*;
 use serde_json::Value;
@@ -13,13 +15,7 @@ fn bin() -> Command {
 }
 
 fn json(args: &[&str]) -> Value {
-    let out = bin().args(args).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    cli_support::cli_json(args)
 }
 
 /// Runs a command that must fail; returns its stderr.

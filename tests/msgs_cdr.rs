@@ -2,6 +2,8 @@
 //! our `.msg` files (standard types from rosbags' own ROS 2 Jazzy definitions), both ways;
 //! malformed payloads give errors; validation names the field.
 
+mod cli_support;
+
 use std::io::Write;
 use std::process::{Command, Stdio};
 use wheel_reconfig::msgs::*;
@@ -189,12 +191,10 @@ fn python_encode(entries: &[Entry]) -> Vec<Vec<u8>> {
         .write_all(serde_json::to_string(&input).unwrap().as_bytes())
         .unwrap();
     let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success(),
-        "python rosbags encoder failed (install tests/requirements.txt): {}",
-        String::from_utf8_lossy(&out.stderr)
+    let list: Vec<serde_json::Value> = cli_support::json_stdout(
+        &out,
+        "python rosbags encoder (install tests/requirements.txt)",
     );
-    let list: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
     list.iter()
         .map(|v| unhex(v["hex"].as_str().unwrap()))
         .collect()

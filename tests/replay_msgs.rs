@@ -1,6 +1,8 @@
 //! PlantState (added for the replay) byte for byte against the Python `rosbags` CDR encoder
 //! built from our `.msg` files (the msgbag helper's `tests/py/cdr_compare.py`), both ways.
 
+mod cli_support;
+
 use std::io::Write;
 use std::process::{Command, Stdio};
 use wheel_reconfig::msgs::*;
@@ -60,12 +62,7 @@ fn plant_state_matches_rosbags_byte_for_byte() {
         .write_all(serde_json::to_string(&input).unwrap().as_bytes())
         .unwrap();
     let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let list: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    let list: Vec<serde_json::Value> = cli_support::json_stdout(&out, "python rosbags encoder");
     for (s, py) in samples.iter().zip(&list) {
         let hex = py["hex"].as_str().unwrap();
         let bytes: Vec<u8> = (0..hex.len())

@@ -2,6 +2,8 @@
 //! was found and passes every channel through (counts checked with the Python `mcap` reader
 //! on input and output).
 
+mod cli_support;
+
 use assert_cmd::Command;
 use serde_json::Value;
 
@@ -16,12 +18,7 @@ fn counts(mcap: &str) -> Value {
         .args(["summary", mcap])
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let s: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let s: Value = cli_support::json_stdout(&out, "bag_check.py summary");
     let mut c = serde_json::Map::new();
     for (t, v) in s["topics"].as_object().unwrap() {
         c.insert(t.clone(), v["count"].clone());

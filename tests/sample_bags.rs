@@ -3,6 +3,8 @@
 //! types and durations documented in `bags/README.md` (its table between the
 //! `<!-- sample-bags -->` markers) and with each other.
 
+mod cli_support;
+
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
@@ -72,12 +74,10 @@ fn sample_bags_match_their_readme_in_both_readers() {
         .args(&paths)
         .output()
         .expect("python3 must be installed");
-    assert!(
-        out.status.success(),
-        "rosbags summary failed (pip install -r tests/requirements.txt): {}",
-        String::from_utf8_lossy(&out.stderr)
+    let py: Value = cli_support::json_stdout(
+        &out,
+        "rosbags summary (pip install -r tests/requirements.txt)",
     );
-    let py: Value = serde_json::from_slice(&out.stdout).unwrap();
     for (row, path) in rows.iter().zip(&paths) {
         let size = std::fs::metadata(path).unwrap().len();
         assert!(size < 2 * 1024 * 1024, "{path}: {size} bytes");

@@ -1,5 +1,7 @@
 //! `table score` and the goodness scoring against the thesis's own Tables 4.4 → 4.5 → 4.6.
 
+mod cli_support;
+
 use assert_cmd::Command;
 use std::path::Path;
 use wheel_reconfig::table::{metrics_csv, score, winner, Metrics, Weights};
@@ -122,17 +124,7 @@ fn near_zero_minimum_is_floored() {
 
 #[test]
 fn cli_score_json_matches_the_thesis_winners() {
-    let out = Command::cargo_bin("wheel-reconfig")
-        .unwrap()
-        .args(["table", "score", "--metrics", THESIS_CSV, "--json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = cli_support::cli_json(["table", "score", "--metrics", THESIS_CSV, "--json"]);
     let winners: Vec<f64> = v["scenarios"]
         .as_array()
         .unwrap()

@@ -7,8 +7,8 @@ use std::path::PathBuf;
 use super::output::{print_json, print_table};
 use crate::physics::Soil;
 use crate::table::{
-    build, metrics_csv, run_count, score, soil_distance, winner, CandidateSimulator, Cell, Grid,
-    Miss, OnDemand, OnDemandKey, PlantSimulator, Query, SteadyStateSimulator, Table, Weights,
+    build, metrics_csv, run_count, score, winner, CandidateSimulator, Cell, Grid, Miss, OnDemand,
+    OnDemandKey, PlantSimulator, Query, SteadyStateSimulator, Table, Weights,
 };
 
 /// Subcommands of `table`.
@@ -400,16 +400,12 @@ fn lookup_soil(t: &Table, arg: &str) -> anyhow::Result<(Soil, Option<SoilMatch>)
             known.join(", ")
         )
     })?;
-    let nearest = t
-        .soils
-        .iter()
-        .map(|s| (s, soil_distance(s, &estimate)))
-        .min_by(|a, b| a.1.total_cmp(&b.1));
-    let (nearest, distance) = match nearest {
+    let matched = t.match_soil(&estimate);
+    let (nearest, distance) = match matched.or_else(|| t.nearest_soil(&estimate)) {
         Some((s, d)) => (s.name.clone(), d),
         None => (String::new(), f64::INFINITY),
     };
-    let matched = t.match_soil(&estimate).map(|(s, _)| s.clone());
+    let matched = matched.map(|(s, _)| s.clone());
     let info = SoilMatch {
         estimate: estimate.name.clone(),
         matched: matched.as_ref().map(|s| s.name.clone()),

@@ -333,13 +333,18 @@ impl Table {
             .unwrap_or(f64::INFINITY)
     }
 
-    /// The nearest table soil to estimated parameters, with its distance, if within the
-    /// table's threshold.
-    pub fn match_soil(&self, estimate: &Soil) -> Option<(&Soil, f64)> {
+    /// The nearest table soil to estimated parameters, with its distance.
+    pub fn nearest_soil(&self, estimate: &Soil) -> Option<(&Soil, f64)> {
         self.soils
             .iter()
             .map(|s| (s, soil_distance(s, estimate)))
             .min_by(|a, b| a.1.total_cmp(&b.1))
+    }
+
+    /// The nearest table soil to estimated parameters, with its distance, if within the
+    /// table's threshold.
+    pub fn match_soil(&self, estimate: &Soil) -> Option<(&Soil, f64)> {
+        self.nearest_soil(estimate)
             .filter(|(_, d)| *d <= self.soil_match_threshold)
     }
 

@@ -1,0 +1,42 @@
+//! Running a command in a test: assert it succeeded (its stderr in the failure) and parse
+//! its standard output as JSON.
+#![allow(dead_code)]
+
+use assert_cmd::Command;
+use serde::de::DeserializeOwned;
+use std::ffi::OsStr;
+use std::process::Output;
+
+/// The JSON a finished command printed; `what` names the command when it failed.
+pub fn json_stdout<T: DeserializeOwned>(out: &Output, what: &str) -> T {
+    assert!(
+        out.status.success(),
+        "{what} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("{what}: standard output is not JSON: {e}"))
+}
+
+/// `wheel-reconfig ARGS`, run in the project's directory, and the JSON it printed.
+pub fn cli_json<I, S>(args: I) -> serde_json::Value
+where
+    I: IntoIterator<Item = S>,
+    S: AsRef<OsStr>,
+{
+    let args: Vec<S> = args.into_iter().collect();
+    let what = format!(
+        "wheel-reconfig {}",
+        args.iter()
+            .map(|a| a.as_ref().to_string_lossy().into_owned())
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
+    let out = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(&args)
+        .output()
+        .unwrap();
+    json_stdout(&out, &what)
+}
