@@ -106,6 +106,7 @@ fn child(bag: &Path, out: &Path, dt: f64) {
         out: Some(out.to_path_buf()),
         prefix: "/replay".into(),
         progress: false,
+        max_gap_s: None,
     };
     let start = Instant::now();
     let f = replay(bag, table, Box::new(SteadyStateSimulator::default()), &opts).expect("replay");

@@ -5,8 +5,9 @@ use std::path::PathBuf;
 /// Errors raised by the library. Messages are meant for a rover engineer reading a terminal.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    /// A numeric parameter is NaN, infinite or outside its physical range.
-    #[error("{what} = {value}: {reason}")]
+    /// A numeric parameter is NaN, infinite or outside its physical range. Errors that are
+    /// not about a number carry NaN as `value` and print without it.
+    #[error("{}", invalid_text(what, *value, reason))]
     InvalidParameter {
         what: String,
         value: f64,
@@ -41,6 +42,26 @@ pub enum Error {
     /// Work stopped because the caller cancelled it (e.g. a time budget ran out).
     #[error("cancelled: {0}")]
     Cancelled(String),
+}
+
+/// "what = value: reason", the value short (1e308, not 309 digits); without "= value" when
+/// the value is NaN (the error is not about a number, or the reason says it must be finite).
+fn invalid_text(what: &str, value: f64, reason: &str) -> String {
+    if value.is_nan() {
+        format!("{what}: {reason}")
+    } else {
+        format!("{what} = {}: {reason}", short_number(value))
+    }
+}
+
+/// A number as a person would write it: plain, or in exponent form when very large or small.
+pub fn short_number(v: f64) -> String {
+    let a = v.abs();
+    if v.is_finite() && a != 0.0 && !(1e-6..1e9).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }
 
 /// Result alias for the library.

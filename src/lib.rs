@@ -9,6 +9,7 @@
 pub mod bag;
 pub mod design;
 pub mod error;
+pub mod fsio;
 pub mod msgs;
 pub mod physics;
 pub mod plant;

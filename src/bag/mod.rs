@@ -1,11 +1,13 @@
 //! rosbag2 MCAP bags on the `mcap` crate: [`BagReader`] (a `.mcap` file or a rosbag2 directory
 //! of split files, messages in log-time order, bounded memory), [`BagWriter`] (profile `ros2`,
 //! `ros2msg` schemas, `cdr` messages, QoS metadata, zstd chunks, summary, atomic and
-//! deterministic output) and [`info`] (what `wheel-reconfig bag info` prints).
+//! deterministic output), [`info`] (what `wheel-reconfig bag info` prints) and
+//! [`recover::recover`] (a valid bag from a truncated one).
 
 mod info;
 mod qos;
 mod reader;
+pub mod recover;
 pub mod replay;
 mod writer;
 

@@ -115,9 +115,15 @@ fn bag_files(path: &Path) -> Result<Vec<PathBuf>> {
     if meta.is_file() {
         return Ok(vec![path.to_path_buf()]);
     }
+    if !meta.is_dir() {
+        return Err(bag_error(
+            path,
+            "is not a bag: give a .mcap file or a rosbag2 folder (this is a device, FIFO or socket)",
+        ));
+    }
     let yaml_path = path.join("metadata.yaml");
     if yaml_path.is_file() {
-        let text = std::fs::read_to_string(&yaml_path).map_err(|e| Error::io(&yaml_path, e))?;
+        let text = crate::fsio::read_regular(&yaml_path)?;
         let doc: serde_yaml::Value =
             serde_yaml::from_str(&text).map_err(|e| Error::yaml(&yaml_path, &e))?;
         let files = doc
@@ -136,8 +142,15 @@ fn bag_files(path: &Path) -> Result<Vec<PathBuf>> {
                 bag_error(&yaml_path, "relative_file_paths entry is not a string")
             })?;
             let p = path.join(name);
-            if !p.is_file() {
+            if !p.exists() {
                 return Err(bag_error(&p, "listed in metadata.yaml but missing"));
+            }
+            crate::fsio::check_regular_input(&p)?;
+            if out.iter().any(|q: &PathBuf| crate::fsio::same_file(q, &p)) {
+                return Err(bag_error(
+                    &yaml_path,
+                    format!("relative_file_paths lists {name} twice (it would be read twice)"),
+                ));
             }
             out.push(p);
         }
@@ -152,6 +165,15 @@ fn bag_files(path: &Path) -> Result<Vec<PathBuf>> {
         .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
         .collect();
     out.sort();
+    // Symlinks to one file count once; a FIFO or device would block the read.
+    let mut unique: Vec<PathBuf> = Vec::with_capacity(out.len());
+    for p in out {
+        crate::fsio::check_regular_input(&p)?;
+        if !unique.iter().any(|q| crate::fsio::same_file(q, &p)) {
+            unique.push(p);
+        }
+    }
+    let out = unique;
     if out.is_empty() {
         return Err(bag_error(
             path,
@@ -201,6 +223,20 @@ impl McapFile {
             return Err(bag_error(path, "not an MCAP file (bad magic bytes)"));
         }
         let (profile, library) = parse_header(&head).unwrap_or_default();
+        let mut tail = [0u8; 8];
+        let ends_with_magic = size >= 2 * mcap::MAGIC.len() as u64
+            && read_exact_at(&mut file, path, size - 8, &mut tail).is_ok()
+            && tail.as_slice() == mcap::MAGIC;
+        if !ends_with_magic {
+            return Err(bag_error(
+                path,
+                "is truncated: it does not end with an MCAP footer (the recording was cut off, \
+                 e.g. killed); rebuild a valid bag from what is there with \
+                 `wheel-reconfig bag recover IN OUT`",
+            ));
+        }
+        file.seek(SeekFrom::Start(0))
+            .map_err(|e| Error::io(path, e))?;
 
         let mut sr =
             SummaryReader::new_with_options(SummaryReaderOptions::default().with_file_size(size));
@@ -211,7 +247,15 @@ impl McapFile {
                     sr.notify_read(n);
                 }
                 SummaryReadEvent::SeekRequest(to) => {
-                    let pos = file.seek(to).map_err(|e| Error::io(path, e))?;
+                    let pos = file.seek(to).map_err(|_| {
+                        bag_error(
+                            path,
+                            format!(
+                                "the footer or summary points outside the file ({to:?} in a file \
+                                 of {size} bytes): corrupt; try `wheel-reconfig bag recover IN OUT`"
+                            ),
+                        )
+                    })?;
                     sr.notify_seeked(pos);
                 }
             }

@@ -53,6 +53,7 @@ impl Topics {
         }
         let from = from.trim().trim_start_matches('/');
         let to = to.trim().to_string();
+        check_topic_name(&format!("--remap '{rule}': target"), &to)?;
         match from {
             "terrain_class" => self.terrain_class = to,
             "wheel_state" => self.wheel_state = to,
@@ -82,6 +83,8 @@ pub struct ReplayOptions {
     pub prefix: String,
     /// Show a progress bar (drawn only on a terminal).
     pub progress: bool,
+    /// Longest log-time gap replayed, s (default [`DEFAULT_MAX_GAP_S`]).
+    pub max_gap_s: Option<f64>,
 }
 
 /// What one channel is used as.
@@ -149,16 +152,57 @@ fn find_channel<'a, T: RosMessage>(
     }
 }
 
+/// Longest `--start`/`--end`, s from the bag start (a year).
+pub const MAX_WINDOW_S: f64 = 365.0 * 86_400.0;
+/// Default longest log-time gap replayed, s: a longer jump (a clock step, a flipped bit, two
+/// recordings in one bag) would be simulated second by second as a standstill.
+pub const DEFAULT_MAX_GAP_S: f64 = 600.0;
+
 fn window_ns(s: Option<f64>, what: &str) -> Result<Option<u64>> {
     match s {
         None => Ok(None),
-        Some(v) if v.is_finite() && v >= 0.0 => Ok(Some((v * 1e9).round() as u64)),
+        Some(v) if v.is_finite() && (0.0..=MAX_WINDOW_S).contains(&v) => {
+            Ok(Some((v * 1e9).round() as u64))
+        }
         Some(v) => Err(Error::InvalidParameter {
             what: what.into(),
             value: v,
-            reason: "must be a non-negative number of seconds from the bag start".into(),
+            reason: format!(
+                "must be a number of seconds from the bag start, 0 to {MAX_WINDOW_S:.0} (a year)"
+            ),
         }),
     }
+}
+
+/// Checks a ROS 2 topic name (absolute or relative): tokens of letters, digits and `_`,
+/// not starting with a digit, separated by single `/`, no trailing `/`.
+pub fn check_topic_name(what: &str, name: &str) -> Result<()> {
+    let bad = |why: &str| Error::InvalidParameter {
+        what: format!("{what} '{name}'"),
+        value: f64::NAN,
+        reason: format!("not a valid ROS 2 topic name: {why}"),
+    };
+    let body = name.strip_prefix('/').unwrap_or(name);
+    if body.is_empty() {
+        return Err(bad("it is empty"));
+    }
+    for token in body.split('/') {
+        if token.is_empty() {
+            return Err(bad("empty token ('//' or a trailing '/')"));
+        }
+        if token.starts_with(|c: char| c.is_ascii_digit()) {
+            return Err(bad("a token starts with a digit"));
+        }
+        if let Some(c) = token
+            .chars()
+            .find(|c| !(c.is_ascii_alphanumeric() || *c == '_'))
+        {
+            return Err(bad(&format!(
+                "character '{c}' (allowed: letters, digits, '_', '/')"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Replays `bag` (see the module doc) and returns the report and plot series.
@@ -181,6 +225,15 @@ pub fn replay(
     let channels = reader.channels().to_vec();
     let mut warnings: Vec<String> = reader.warnings().to_vec();
     let prefix = opts.prefix.trim_end_matches('/').to_string();
+    if !prefix.starts_with('/') {
+        return Err(Error::InvalidParameter {
+            what: format!("--prefix '{}'", opts.prefix),
+            value: f64::NAN,
+            reason: "must be an absolute topic prefix such as /replay".into(),
+        });
+    }
+    check_topic_name("--prefix", &prefix)?;
+    let max_gap_ns = (opts.max_gap_s.unwrap_or(DEFAULT_MAX_GAP_S) * 1e9) as u64;
     let topics = &opts.topics;
     let terrain_any = find_channel::<TerrainClass>(&channels, &topics.terrain_class, &prefix);
     let terrain = terrain_any.filter(|c| c.ros_type == TerrainClass::ros_type());
@@ -333,6 +386,20 @@ pub fn replay(
         }
         if end_off.is_some_and(|e| rel > e) {
             break;
+        }
+        if let Some(prev) = last_t.filter(|_| engine.is_some()) {
+            let gap = m.log_time_ns.saturating_sub(prev);
+            if gap > max_gap_ns {
+                let at = prev.saturating_sub(t0) as f64 * 1e-9;
+                return Err(Error::NoSolution(format!(
+                    "{}: log time jumps by {} s after {at:.3} s (message {read}); the replay \
+                     would simulate the gap as a standstill. Replay the parts on either side \
+                     with --start/--end, or allow it with --max-gap {:.0}",
+                    bag.display(),
+                    crate::error::short_number(gap as f64 * 1e-9),
+                    (gap as f64 * 1e-9).ceil()
+                )));
+            }
         }
         if engine.is_none() && terrain_found {
             if let Some((t, s)) = table_sim.take() {

@@ -1,7 +1,9 @@
 //! Writing rosbag2 MCAP: profile `ros2`, schemas `pkg/msg/Type` in `ros2msg` with their
 //! dependencies, `cdr` messages, `offered_qos_profiles` channel metadata, zstd chunks,
 //! statistics + indexes + summary and the `rosbag2` metadata record. Output goes to a
-//! temporary file that is renamed on [`BagWriter::finish`], so a bag is complete or absent;
+//! temporary file that is renamed on [`BagWriter::finish`], so a bag is complete or absent
+//! (a device or FIFO target is written through instead); chunks close by size and by log
+//! time ([`WriterOptions::chunk_duration_ns`]), so a killed writer leaves recoverable chunks;
 //! the bytes depend only on what was written (no wall clock, fixed record order).
 
 use super::{bag_error, QosProfile, MESSAGE_ENCODING, PROFILE, ROSBAG2_METADATA, SCHEMA_ENCODING};
@@ -22,6 +24,9 @@ pub struct WriterOptions {
     pub chunk_size: u64,
     /// `ros_distro` recorded in the `rosbag2` metadata record.
     pub ros_distro: String,
+    /// A chunk is also closed once it spans this much log time, so a killed recording loses
+    /// at most about this much (`bag recover` takes every closed chunk); `None`: by size only.
+    pub chunk_duration_ns: Option<u64>,
 }
 
 impl Default for WriterOptions {
@@ -30,6 +35,7 @@ impl Default for WriterOptions {
             compression: Some(mcap::Compression::Zstd),
             chunk_size: 768 * 1024,
             ros_distro: "jazzy".into(),
+            chunk_duration_ns: Some(1_000_000_000),
         }
     }
 }
@@ -54,6 +60,8 @@ pub struct BagWriter {
     options: WriterOptions,
     topics: BTreeMap<u16, Topic>,
     time_range: Option<(u64, u64)>,
+    /// Log time of the first message of the open chunk.
+    chunk_start_ns: Option<u64>,
 }
 
 fn werr(path: &Path, e: mcap::McapError) -> Error {
@@ -64,6 +72,12 @@ impl BagWriter {
     /// Starts a bag that will appear at `path` (a `.mcap` file) when finished.
     pub fn create(path: impl AsRef<Path>, options: WriterOptions) -> Result<Self> {
         let path = path.as_ref().to_path_buf();
+        if path.is_dir() {
+            return Err(bag_error(
+                &path,
+                "is a directory; give the output bag a file name",
+            ));
+        }
         let dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
             _ => PathBuf::from("."),
@@ -78,6 +92,7 @@ impl BagWriter {
             .try_clone()
             .map_err(|e| Error::io(&path, e))?;
         let temp = temp.into_temp_path();
+        crate::fsio::register_temp(&temp);
         let writer = mcap::WriteOptions::new()
             .profile(PROFILE)
             .library(concat!("wheel-reconfig ", env!("CARGO_PKG_VERSION")))
@@ -93,6 +108,7 @@ impl BagWriter {
             options,
             topics: BTreeMap::new(),
             time_range: None,
+            chunk_start_ns: None,
         })
     }
 
@@ -186,6 +202,16 @@ impl BagWriter {
             None => (log_time_ns, log_time_ns),
             Some((a, b)) => (a.min(log_time_ns), b.max(log_time_ns)),
         });
+        if let Some(span) = self.options.chunk_duration_ns {
+            match self.chunk_start_ns {
+                Some(t0) if log_time_ns.abs_diff(t0) >= span => {
+                    self.writer.flush().map_err(|e| werr(&self.path, e))?;
+                    self.chunk_start_ns = Some(log_time_ns);
+                }
+                None => self.chunk_start_ns = Some(log_time_ns),
+                _ => {}
+            }
+        }
         self.writer
             .write_to_known_channel(&header, data)
             .map_err(|e| werr(&self.path, e))
@@ -286,6 +312,12 @@ impl BagWriter {
         }
         file.sync_all().map_err(|e| Error::io(&self.path, e))?;
         drop(file);
+        crate::fsio::unregister_temp(&self.temp);
+        if crate::fsio::is_special(&self.path) {
+            // A device or FIFO is written through, never replaced.
+            crate::fsio::copy_through(&self.temp, &self.path)?;
+            return Ok(self.path);
+        }
         self.temp
             .persist(&self.path)
             .map_err(|e| Error::io(&self.path, e.error))?;

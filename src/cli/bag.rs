@@ -10,6 +10,21 @@ pub enum Command {
     /// Like `ros2 bag info`: files, size, duration, start/end, message count, compression
     /// and per topic name, type, serialization format, count and QoS.
     Info(InfoArgs),
+    /// Rebuild a valid bag from a truncated or damaged `.mcap` (e.g. a killed recording's
+    /// `.part` file), like `mcap recover`: every message up to the damage is kept.
+    Recover(RecoverArgs),
+}
+
+/// Arguments of `bag recover`.
+#[derive(Debug, clap::Args)]
+pub struct RecoverArgs {
+    /// The damaged `.mcap` file.
+    pub input: PathBuf,
+    /// The new bag (`.mcap`), written atomically.
+    pub output: PathBuf,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Arguments of `bag info`.
@@ -26,7 +41,28 @@ pub struct InfoArgs {
 pub fn run(command: &Command) -> anyhow::Result<()> {
     match command {
         Command::Info(a) => info(a),
+        Command::Recover(a) => recover(a),
     }
+}
+
+fn recover(a: &RecoverArgs) -> anyhow::Result<()> {
+    crate::fsio::check_outputs(&[("IN", &a.input)], &[("OUT", &a.output)])?;
+    super::safe_out::install_cleanup();
+    let r = bag::recover::recover(&a.input, &a.output)?;
+    if a.json {
+        return print_json(&r);
+    }
+    println!(
+        "wrote {}: {} messages on {} topics from {} chunks ({})",
+        r.output, r.messages, r.topics, r.chunks, r.stopped
+    );
+    if r.orphan_messages > 0 {
+        println!(
+            "{} messages dropped: their channel or schema record was lost",
+            r.orphan_messages
+        );
+    }
+    Ok(())
 }
 
 fn stamp(ns: Option<u64>) -> String {

@@ -12,6 +12,7 @@ pub mod output;
 pub mod plant;
 pub mod record;
 pub mod replay;
+pub mod safe_out;
 pub mod simulate;
 pub mod soils;
 pub mod table;
@@ -54,6 +55,14 @@ pub enum Command {
 /// Runs the command line and maps errors to exit codes (1: bad input or failed run).
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
+    // Commands whose product is stdout end quietly on a closed pipe; the DDS commands keep
+    // SIGPIPE ignored (their sockets must not kill them).
+    if !matches!(
+        cli.command,
+        Command::Node(_) | Command::Plant(_) | Command::Record(_)
+    ) {
+        safe_out::default_sigpipe();
+    }
     let result = match &cli.command {
         Command::Soils(a) => soils::run(a),
         Command::Wheel(a) => wheel::run(a),

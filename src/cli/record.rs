@@ -6,6 +6,9 @@ use std::path::PathBuf;
 use crate::ros::params;
 use crate::ros::record::{self, RecordConfig};
 
+/// Longest `--duration`, s (30 days).
+pub const MAX_DURATION_S: f64 = 30.0 * 86_400.0;
+
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Output bag (`.mcap`).
@@ -31,6 +34,14 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
+    if let Some(d) = args.duration {
+        anyhow::ensure!(
+            d.is_finite() && d > 0.0 && d <= MAX_DURATION_S,
+            "--duration {d:.6e}: must be a number of seconds greater than 0 and at most \
+             {MAX_DURATION_S:.0} (30 days); for an open-ended recording leave it out and stop \
+             with Ctrl-C"
+        );
+    }
     let tokens = args.ros_args.clone().unwrap_or_default();
     let ros = params::parse_ros_args(&tokens)?;
     let domain = std::env::var("ROS_DOMAIN_ID").ok();

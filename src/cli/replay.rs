@@ -75,6 +75,10 @@ pub struct Args {
     /// Prefix of the simulated topics in the output bag.
     #[arg(long, default_value = "/replay")]
     pub prefix: String,
+    /// Longest log-time gap between messages that is replayed, s (default 600); a longer one
+    /// is an error naming it (replay the parts on either side with --start/--end).
+    #[arg(long)]
+    pub max_gap: Option<f64>,
     /// Print the report (or the folder summary) as one JSON object.
     #[arg(long)]
     pub json: bool,
@@ -93,6 +97,11 @@ struct Summary {
 
 /// Runs `replay`.
 pub fn run(a: &Args) -> anyhow::Result<()> {
+    check_paths(a)?;
+    if let Some(g) = a.max_gap {
+        crate::error::in_range("--max-gap", g, 0.001, crate::bag::replay::MAX_WINDOW_S)?;
+    }
+    super::safe_out::install_cleanup();
     let table = Arc::new(
         Table::load(&a.table, None).with_context(|| format!("table {}", a.table.display()))?,
     );
@@ -132,7 +141,11 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         end_s: a.end,
         out: a.out.clone(),
         prefix: a.prefix.clone(),
-        progress: !a.json,
+        progress: !a.json && {
+            use std::io::IsTerminal;
+            std::io::stderr().is_terminal() && std::io::stdout().is_terminal()
+        },
+        max_gap_s: a.max_gap,
     };
     opts.config.validate()?;
     match bags_in_folder(&a.bag)? {
@@ -153,6 +166,39 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         }
         Some(bags) => folder(a, &bags, &table, opts),
     }
+}
+
+/// Refuses outputs that would destroy an input or each other, and an input that is no bag.
+fn check_paths(a: &Args) -> anyhow::Result<()> {
+    let md = std::fs::metadata(&a.bag).map_err(|e| crate::Error::io(&a.bag, e))?;
+    anyhow::ensure!(
+        md.is_file() || md.is_dir(),
+        "{}: is not a bag: give a .mcap file, a rosbag2 folder or a folder of bags",
+        a.bag.display()
+    );
+    let mut inputs: Vec<(&str, &Path)> = vec![("BAG", &a.bag), ("--table", &a.table)];
+    inputs.extend(a.rover.as_deref().map(|p| ("--rover", p)));
+    inputs.extend(a.params_file.as_deref().map(|p| ("--params-file", p)));
+    let mut outputs: Vec<(&str, &Path)> = Vec::new();
+    outputs.extend(a.out.as_deref().map(|p| ("--out", p)));
+    outputs.extend(a.report.as_deref().map(|p| ("--report", p)));
+    outputs.extend(a.plot.as_deref().map(|p| ("--plot", p)));
+    crate::fsio::check_outputs(&inputs, &outputs)?;
+    if md.is_dir() {
+        // An output inside the bag folder would become part of the bag.
+        let bag = crate::fsio::resolve(&a.bag);
+        for (name, p) in &outputs {
+            let r = crate::fsio::resolve(p);
+            anyhow::ensure!(
+                !r.starts_with(&bag),
+                "{name} {} is inside the input bag folder {}; it would be read as part of it, \
+                 choose a path outside",
+                p.display(),
+                a.bag.display()
+            );
+        }
+    }
+    Ok(())
 }
 
 fn one(
@@ -270,10 +316,18 @@ fn bags_in_folder(path: &Path) -> anyhow::Result<Option<Vec<PathBuf>>> {
     }
     let mut bags = Vec::new();
     let mut loose = Vec::new();
+    let root = crate::fsio::resolve(path);
+    let mut seen = vec![root.clone()];
     for entry in
         std::fs::read_dir(path).with_context(|| format!("cannot read {}", path.display()))?
     {
         let p = entry?.path();
+        // A symlink to the folder itself or to a bag already listed is not another bag.
+        let canonical = crate::fsio::resolve(&p);
+        if seen.contains(&canonical) {
+            continue;
+        }
+        seen.push(canonical);
         if p.is_dir() {
             let is_bag = p.join("metadata.yaml").exists()
                 || std::fs::read_dir(&p)

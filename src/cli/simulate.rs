@@ -5,7 +5,6 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use super::output;
-use crate::physics::Soil;
 use crate::plant::{self, Drive, Plant, PlantState, RoverConfig, Setup, Start, Terrain};
 use crate::plot::{self, Panel, Series};
 
@@ -62,6 +61,11 @@ pub enum StartArg {
     Moving,
 }
 
+/// Longest `--duration`, s (a day).
+pub const MAX_DURATION_S: f64 = 86_400.0;
+/// Most plant steps of one run.
+pub const MAX_STEPS: f64 = 1e8;
+
 /// Sampling of the trace for plots and CSV, s.
 const TRACE_S: f64 = 0.01;
 
@@ -73,9 +77,8 @@ pub fn build(args: &Args) -> anyhow::Result<Plant> {
     };
     let terrain = match &args.course {
         Some(p) => Terrain::from_course_file(p)?,
-        None => {
-            Terrain::from_spec(&args.terrain, Soil::resolve(&args.soil)?).context("--terrain")?
-        }
+        None => Terrain::from_spec(&args.terrain, super::safe_out::soil_arg(&args.soil)?)
+            .context("--terrain")?,
     };
     let drive = match (args.pwm, args.speed) {
         (_, Some(v)) => Drive::Speed(v),
@@ -97,15 +100,41 @@ pub fn build(args: &Args) -> anyhow::Result<Plant> {
 
 /// Runs `simulate`.
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    if !(args.duration.is_finite() && args.duration > 0.0) {
+    if !(args.duration.is_finite() && args.duration > 0.0 && args.duration <= MAX_DURATION_S) {
         anyhow::bail!(
-            "--duration = {}: must be a finite number of seconds above zero",
+            "--duration {:.6e}: must be a number of seconds above zero and at most {MAX_DURATION_S:.0} (a day)",
             args.duration
         );
     }
+    if args.dt.is_finite() && args.dt > 0.0 && args.duration / args.dt > MAX_STEPS {
+        anyhow::bail!(
+            "--duration {} s at --dt {} s is {:.3e} steps; at most {MAX_STEPS:.0e} (raise --dt or shorten the run)",
+            args.duration,
+            args.dt,
+            args.duration / args.dt
+        );
+    }
+    let mut inputs: Vec<(&str, &Path)> = Vec::new();
+    inputs.extend(args.course.as_deref().map(|p| ("--course", p)));
+    inputs.extend(args.rover.as_deref().map(|p| ("--rover", p)));
+    let soil_path = Path::new(&args.soil);
+    if soil_path.exists() {
+        inputs.push(("--soil", soil_path));
+    }
+    let mut outputs: Vec<(&str, &Path)> = Vec::new();
+    outputs.extend(args.csv.as_deref().map(|p| ("--csv", p)));
+    outputs.extend(args.plot.as_deref().map(|p| ("--plot", p)));
+    crate::fsio::check_outputs(&inputs, &outputs)?;
+    super::safe_out::install_cleanup();
     let mut plant = build(args)?;
     let record = (args.plot.is_some() || args.csv.is_some()).then_some(TRACE_S);
-    let result = plant::run(&mut plant, args.duration, record)?;
+    let bar = super::safe_out::spinner(
+        &format!("simulating {} s of plant time", args.duration),
+        args.json,
+    );
+    let result = plant::run(&mut plant, args.duration, record);
+    bar.finish_and_clear();
+    let result = result?;
     if let Some(path) = &args.csv {
         write_csv(path, &result.trace)?;
     }
@@ -140,8 +169,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 }
 
 fn write_csv(path: &Path, trace: &[PlantState]) -> anyhow::Result<()> {
-    let file = std::fs::File::create(path).with_context(|| format!("--csv {}", path.display()))?;
-    let mut w = std::io::BufWriter::new(file);
+    let mut w: Vec<u8> = Vec::new();
     let mut head = vec![
         "time_s",
         "pivot_b_x_m",
@@ -206,8 +234,7 @@ fn write_csv(path: &Path, trace: &[PlantState]) -> anyhow::Result<()> {
         let text: Vec<String> = row.iter().map(|v| format!("{v:.6}")).collect();
         writeln!(w, "{}", text.join(","))?;
     }
-    w.flush()
-        .with_context(|| format!("--csv {}", path.display()))?;
+    crate::fsio::write_output(path, &w).with_context(|| format!("--csv {}", path.display()))?;
     Ok(())
 }
 

@@ -117,6 +117,9 @@ pub fn simulator_by_name(name: &str) -> anyhow::Result<Box<dyn CandidateSimulato
     simulator(model)
 }
 
+/// Most `--jobs` per available core.
+pub const MAX_JOBS_PER_CORE: usize = 4;
+
 /// The simulator behind `--model`.
 pub fn simulator(model: Model) -> anyhow::Result<Box<dyn CandidateSimulator>> {
     Ok(match model {
@@ -126,22 +129,23 @@ pub fn simulator(model: Model) -> anyhow::Result<Box<dyn CandidateSimulator>> {
 }
 
 fn run_build(a: &BuildArgs) -> anyhow::Result<()> {
+    crate::fsio::check_outputs(&[("--grid", &a.grid)], &[("--out", &a.out)])?;
+    super::safe_out::install_cleanup();
     let grid = Grid::from_file(&a.grid)?;
     let sim = simulator(a.model)?;
-    let jobs = a.jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-    });
+    let cores = std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1);
+    let jobs = a.jobs.unwrap_or(cores);
     anyhow::ensure!(jobs > 0, "--jobs must be at least 1");
-    let runs = run_count(&grid)?;
-    let bar = indicatif::ProgressBar::new(runs as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} runs, ETA {eta}",
-        )
-        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    let max_jobs = cores * MAX_JOBS_PER_CORE;
+    anyhow::ensure!(
+        jobs <= max_jobs,
+        "--jobs {jobs}: at most {max_jobs} ({MAX_JOBS_PER_CORE} per core on this machine's \
+         {cores}); more threads only add overhead"
     );
+    let runs = run_count(&grid)?;
+    let bar = super::safe_out::progress_bar(runs as u64, "runs", a.json);
     let started = std::time::Instant::now();
     let table = build(&grid, sim.as_ref(), jobs, &|| bar.inc(1))?;
     bar.finish_and_clear();
@@ -394,7 +398,7 @@ fn lookup_soil(t: &Table, arg: &str) -> anyhow::Result<(Soil, Option<SoilMatch>)
         return Ok((s.clone(), None));
     }
     let known: Vec<&str> = t.soils.iter().map(|s| s.name.as_str()).collect();
-    let estimate = Soil::resolve(arg).with_context(|| {
+    let estimate = super::safe_out::soil_arg(arg).with_context(|| {
         format!(
             "--soil {arg}: not a soil of the table ({}), nor a built-in soil or soil file",
             known.join(", ")

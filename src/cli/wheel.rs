@@ -124,7 +124,7 @@ pub struct Report {
 /// The soil of `--soil` with the overrides applied; each override is checked under its
 /// option name before the whole soil is validated.
 pub fn soil_from_args(args: &Args) -> anyhow::Result<Soil> {
-    let mut soil = Soil::resolve(&args.soil)?;
+    let mut soil = super::safe_out::soil_arg(&args.soil)?;
     let set = |slot: &mut f64, v: Option<f64>, check: crate::Result<f64>| -> anyhow::Result<()> {
         if let Some(v) = v {
             check?;
@@ -207,10 +207,14 @@ pub fn parse_sweep(text: &str) -> anyhow::Result<Vec<f64>> {
     if to < from {
         anyhow::bail!("--sweep '{text}': TO must not be below FROM");
     }
-    let count = ((to - from) / step + 1e-9).floor() as usize + 1;
-    if count > 10_000 {
-        anyhow::bail!("--sweep '{text}': {count} points; at most 10000");
+    let points = ((to - from) / step + 1e-9).floor() + 1.0;
+    if points.is_nan() || points > 10_000.0 {
+        anyhow::bail!(
+            "--sweep '{text}': {:.3e} points; at most 10000 (use a larger STEP)",
+            points
+        );
     }
+    let count = points as usize;
     Ok((0..count)
         .map(|i| (from + i as f64 * step).min(to))
         .collect())

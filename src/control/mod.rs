@@ -2,9 +2,11 @@
 //! function of (time, inputs) with no clock reads, threads or I/O.
 
 mod controller;
+pub mod guard;
 mod params;
 mod pi;
 
 pub use controller::{Controller, Decision, Rejection, Request, SimOutcome, Stats, Step, Target};
+pub use guard::{safe_command, safe_command_builtin, safe_wheel_state};
 pub use params::{ControllerParams, PiParams, StaleAction};
 pub use pi::PiTrim;

@@ -65,6 +65,7 @@ impl RoverConfig {
 
     /// Checks every section (geometry closes, masses positive, motor, actuator, contact).
     pub fn validate(&self) -> Result<()> {
+        self.check_ranges()?;
         self.geometry.validate()?;
         self.geometry.mass_model(&self.masses)?;
         positive("gravity_mps2", self.gravity_mps2)?;
@@ -85,6 +86,67 @@ impl RoverConfig {
                 reason: format!("wheels of this radius would overlap on a {gap} m wheel base"),
             });
         }
+        Ok(())
+    }
+
+    /// Plausibility ranges of every number, naming the key: values far outside them (1e308
+    /// volts) are typing errors that would otherwise run and report `inf`.
+    fn check_ranges(&self) -> Result<()> {
+        use crate::error::in_range;
+        let g = &self.geometry;
+        for (k, v) in [
+            ("geometry.design_radius_m", g.design_radius_m),
+            ("geometry.wheelbase_rear_m", g.wheelbase_rear_m),
+            ("geometry.wheelbase_front_m", g.wheelbase_front_m),
+            ("geometry.bogie_pivot_m[0]", g.bogie_pivot_m[0]),
+            ("geometry.bogie_pivot_m[1]", g.bogie_pivot_m[1]),
+            ("geometry.rocker_pivot_m[0]", g.rocker_pivot_m[0]),
+            ("geometry.rocker_pivot_m[1]", g.rocker_pivot_m[1]),
+            ("geometry.chassis_cg_m[0]", g.chassis_cg_m[0]),
+            ("geometry.chassis_cg_m[1]", g.chassis_cg_m[1]),
+            ("geometry.chassis_gyration_m", g.chassis_gyration_m),
+        ] {
+            in_range(k, v, -100.0, 100.0)?;
+        }
+        let m = &self.masses;
+        in_range(
+            "masses.link_density_kg_per_m",
+            m.link_density_kg_per_m,
+            0.0,
+            1e4,
+        )?;
+        in_range("masses.wheel_kg", m.wheel_kg, 0.0, 1e5)?;
+        in_range("masses.motor_kg", m.motor_kg, 0.0, 1e5)?;
+        in_range("masses.chassis_kg", m.chassis_kg, 0.0, 1e6)?;
+        in_range("gravity_mps2", self.gravity_mps2, 0.01, 100.0)?;
+        in_range(
+            "wheel_spin_inertia_kgm2",
+            self.wheel_spin_inertia_kgm2,
+            0.0,
+            1e4,
+        )?;
+        in_range(
+            "contact.damping_n_s_per_m",
+            self.contact.damping_n_s_per_m,
+            0.0,
+            1e9,
+        )?;
+        in_range(
+            "contact.rest_speed_mps",
+            self.contact.rest_speed_mps,
+            0.0,
+            10.0,
+        )?;
+        let mo = &self.motor;
+        in_range("motor.voltage_v", mo.voltage_v, 0.0, 10_000.0)?;
+        in_range("motor.stall_torque_nm", mo.stall_torque_nm, 0.0, 1e6)?;
+        in_range("motor.no_load_speed_rpm", mo.no_load_speed_rpm, 0.0, 1e6)?;
+        in_range("motor.stall_current_a", mo.stall_current_a, 0.0, 1e5)?;
+        in_range("motor.no_load_current_a", mo.no_load_current_a, 0.0, 1e5)?;
+        let a = &self.actuator;
+        in_range("actuator.radius_min_m", a.radius_min_m, 0.0, 10.0)?;
+        in_range("actuator.radius_max_m", a.radius_max_m, 0.0, 10.0)?;
+        in_range("actuator.rate_mps", a.rate_mps, 0.0, 10.0)?;
         Ok(())
     }
 }

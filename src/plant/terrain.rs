@@ -448,11 +448,15 @@ impl Terrain {
     }
 }
 
-/// Continues the ground flat for 1 km beyond both ends.
+/// How far the ground continues flat beyond both ends, m: farther than any bounded run
+/// drives (a day at the motors' no-load speed is under 70 km).
+pub const RUN_OUT_M: f64 = 1.0e6;
+
+/// Continues the ground flat for [`RUN_OUT_M`] beyond both ends.
 fn extend_flat(mut pts: Vec<Vector2<f64>>) -> Vec<Vector2<f64>> {
     if let (Some(first), Some(last)) = (pts.first().copied(), pts.last().copied()) {
-        pts.insert(0, Vector2::new(first.x - 1000.0, first.y));
-        pts.push(Vector2::new(last.x + 1000.0, last.y));
+        pts.insert(0, Vector2::new(first.x - RUN_OUT_M, first.y));
+        pts.push(Vector2::new(last.x + RUN_OUT_M, last.y));
     }
     pts
 }

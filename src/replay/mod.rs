@@ -26,7 +26,7 @@ use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::sync::Arc;
 
 use crate::control::{Controller, ControllerParams, Request, SimOutcome, Step};
-use crate::error::{positive, Result};
+use crate::error::{in_range, Result};
 use crate::msgs::{
     Header, PlantState as PlantStateMsg, PwmSetpoint, TerrainClass, Validate, WheelReconfig,
     WheelState,
@@ -48,6 +48,13 @@ const MAX_LISTED: usize = 10_000;
 const STUCK_SLIP: f64 = 0.9;
 const STUCK_WINDOW_S: f64 = 2.0;
 const STUCK_PROGRESS_M: f64 = 0.005;
+
+/// Bounds of the replay's step and rates (a period must be a whole number of nanoseconds
+/// well above zero, and a rate above the plant step's is pointless).
+pub const MIN_DT_S: f64 = 1e-5;
+pub const MAX_DT_S: f64 = 0.1;
+pub const MIN_RATE_HZ: f64 = 0.01;
+pub const MAX_RATE_HZ: f64 = 10_000.0;
 
 /// Replay settings.
 #[derive(Debug, Clone)]
@@ -72,10 +79,21 @@ impl ReplayConfig {
     pub fn validate(&self) -> Result<()> {
         self.params.validate()?;
         self.rover.validate()?;
-        positive("dt_s", self.dt_s)?;
-        positive("tick_hz", self.tick_hz)?;
-        positive("wheel_state_hz", self.wheel_state_hz)?;
-        positive("plant_state_hz", self.plant_state_hz)?;
+        // Bounded work: a step or period that rounds to nothing would never advance.
+        in_range("--dt (plant step, s)", self.dt_s, MIN_DT_S, MAX_DT_S)?;
+        in_range("--tick-hz", self.tick_hz, MIN_RATE_HZ, MAX_RATE_HZ)?;
+        in_range(
+            "--wheel-state-hz",
+            self.wheel_state_hz,
+            MIN_RATE_HZ,
+            MAX_RATE_HZ,
+        )?;
+        in_range(
+            "--plant-state-hz",
+            self.plant_state_hz,
+            MIN_RATE_HZ,
+            MAX_RATE_HZ,
+        )?;
         Ok(())
     }
 }
@@ -597,7 +615,15 @@ impl Engine {
                         .push(format!("{} at {t:.3} s: {}", r.topic, r.reason));
                 }
             }
-            if let Some(rc) = step.reconfig {
+            // The last check before a command leaves (crate::control::guard).
+            let guarded = step
+                .reconfig
+                .map(|rc| crate::control::safe_command(&rc, &self.cfg.rover.actuator));
+            if let Some(Err(why)) = &guarded {
+                let msg = format!("wheel command not published, wheels hold: {why}");
+                self.warn(&msg);
+            }
+            if let Some(Ok(rc)) = guarded {
                 self.on_reconfig(&rc);
                 out.emit(self.now_ns, Output::WheelReconfig(rc))?;
             }

@@ -317,7 +317,12 @@ fn handle(
         shell.last_rejection = format!("{}: {}", r.topic, r.reason);
         tracing::debug!("rejected {}: {}", r.topic, r.reason);
     }
-    if let Some(r) = step.reconfig {
+    // The last check before the command leaves (crate::control::guard).
+    if let Some(r) = step.reconfig.and_then(|r| {
+        crate::control::safe_command_builtin(&r)
+            .map_err(|why| tracing::warn!("{reconfig_topic}: not published, wheels hold: {why}"))
+            .ok()
+    }) {
         tracing::info!(
             "wheel_reconfig r = {:.3} m source {} ({})",
             r.radius_m.first().copied().unwrap_or(0.0),

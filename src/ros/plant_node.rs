@@ -711,7 +711,10 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
                     if ts + 1e-9 >= next_state {
                         next_state += state_every;
                         hil.counters.wheel_state_published += 1;
-                        publish(&state_pub, hil.wheel_state(), &mut hil.counters.publish_errors, &t.wheel_state);
+                        match crate::control::safe_wheel_state(&hil.wheel_state(), hil.plant().actuator().config()) {
+                            Ok(ws) => publish(&state_pub, ws, &mut hil.counters.publish_errors, &t.wheel_state),
+                            Err(why) => tracing::warn!("{}: not published: {why}", t.wheel_state),
+                        }
                     }
                     if ts + 1e-9 >= next_terrain {
                         next_terrain += terrain_every;

@@ -47,6 +47,20 @@ pub fn candidates(grid: &Grid, sim: &dyn CandidateSimulator) -> Result<Vec<Candi
         .collect()
 }
 
+/// The simulator a table's `model` field names (`plant`: the shipped rover; `steady`: the
+/// quasi-static model's defaults), the one `table build --model` uses.
+pub fn builtin_simulator(model: &str) -> Result<Box<dyn CandidateSimulator + Send>> {
+    match model {
+        "plant" => Ok(Box::new(super::PlantSimulator::builtin()?)),
+        "steady" => Ok(Box::new(super::SteadyStateSimulator::default())),
+        other => Err(Error::UnknownName {
+            kind: "table model",
+            name: other.to_string(),
+            known: "plant, steady".into(),
+        }),
+    }
+}
+
 /// SHA-256 over the model version, the simulator inputs, the grid and the soils.
 pub fn fingerprint(grid: &Grid, soils: &[Soil], sim: &dyn CandidateSimulator) -> String {
     let mut h = Sha256::new();

@@ -181,16 +181,32 @@ impl Table {
         t
     }
 
-    /// Reads a table file; with `expected_fingerprint`, a table made by another model
-    /// version or rover configuration is an error that says so.
+    /// Reads a table file ([`Table::from_yaml`]); errors name the file.
     pub fn load(path: &Path, expected_fingerprint: Option<&str>) -> Result<Table> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = crate::fsio::read_regular(path)?;
+        Table::from_yaml(&text, &path.display().to_string(), expected_fingerprint)
+    }
+
+    /// Parses and validates a table in full; `origin` names the file in errors. A table is
+    /// a safety input (its candidates become wheel commands), so nothing in it is trusted:
+    /// the fingerprint is recomputed from the grid, soils and model it names (a mismatch means
+    /// the file was edited or made by another model version or rover configuration); the
+    /// candidates must be the grid's on the rover's coupling curve and inside the actuator's
+    /// range; every metric finite with slip in 0..1; soils valid; the cells cover the grid's
+    /// soil × terrain exactly once; the soil-match threshold within 0..1; and every winner
+    /// must follow from its metrics. With `expected_fingerprint`, a table made for another
+    /// configuration is an error that says so.
+    pub fn from_yaml(
+        text: &str,
+        origin: &str,
+        expected_fingerprint: Option<&str>,
+    ) -> Result<Table> {
         let cfg = |msg: String| Error::Config {
-            file: path.to_path_buf(),
+            file: origin.into(),
             line: None,
             msg,
         };
-        let mut t: Table = serde_yaml::from_str(&text).map_err(|e| Error::yaml(path, &e))?;
+        let mut t: Table = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
         if t.format != FORMAT {
             return Err(cfg(format!("format '{}' is not '{FORMAT}'", t.format)));
         }
@@ -207,15 +223,8 @@ impl Table {
             }
         }
         t.grid.validate().map_err(|e| cfg(e.to_string()))?;
+        t.validate_contents().map_err(cfg)?;
         for cell in &mut t.cells {
-            if cell.metrics.len() != t.candidates.len() {
-                return Err(cfg(format!(
-                    "cell {}: {} metric rows for {} candidates",
-                    cell.key(),
-                    cell.metrics.len(),
-                    t.candidates.len()
-                )));
-            }
             cell.goodness = score(&cell.metrics, &t.grid.weights)
                 .map_err(|e| cfg(format!("cell {}: {e}", cell.key())))?;
             cell.winner = winner(&cell.goodness);
@@ -234,6 +243,113 @@ impl Table {
         }
         t.reindex();
         Ok(t)
+    }
+
+    /// Everything but the scores: fingerprint, candidates, soils, cells, threshold.
+    fn validate_contents(&self) -> std::result::Result<(), String> {
+        let mut names = std::collections::HashSet::new();
+        for (i, s) in self.soils.iter().enumerate() {
+            s.validate().map_err(|e| format!("soils[{i}]: {e}"))?;
+            if !names.insert(s.name.as_str()) {
+                return Err(format!("soils[{i}]: soil '{}' is listed twice", s.name));
+            }
+        }
+        if !(self.soil_match_threshold.is_finite()
+            && (0.0..=1.0).contains(&self.soil_match_threshold))
+        {
+            return Err(format!(
+                "soil_match_threshold = {}: must be a number from 0 to 1",
+                self.soil_match_threshold
+            ));
+        }
+        let sim = super::build::builtin_simulator(&self.model).map_err(|e| e.to_string())?;
+        let fp = super::build::fingerprint(&self.grid, &self.soils, sim.as_ref());
+        if fp != self.fingerprint {
+            return Err(format!(
+                "its fingerprint {} does not match its contents ({} recomputed from its grid, \
+                 soils and model '{}'): the file was edited or made by another model version \
+                 or rover configuration; rebuild it with `wheel-reconfig table build`",
+                short(&self.fingerprint),
+                short(&fp),
+                self.model
+            ));
+        }
+        let rover = crate::plant::RoverConfig::builtin().map_err(|e| e.to_string())?;
+        let act = &rover.actuator;
+        let expected =
+            super::build::candidates(&self.grid, sim.as_ref()).map_err(|e| e.to_string())?;
+        if expected.len() != self.candidates.len() {
+            return Err(format!(
+                "{} candidates for a grid of {}",
+                self.candidates.len(),
+                expected.len()
+            ));
+        }
+        let (w_lo, w_hi) = act
+            .coupling_m
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p[1]), hi.max(p[1]))
+            });
+        for (i, (c, e)) in self.candidates.iter().zip(&expected).enumerate() {
+            let what = format!("candidates[{i}]");
+            act.check_radius(&format!("{what}.radius_m"), c.radius_m)
+                .map_err(|e| e.to_string())?;
+            if !(c.width_m.is_finite() && c.width_m >= w_lo - 1e-12 && c.width_m <= w_hi + 1e-12) {
+                return Err(format!(
+                    "{what}.width_m = {}: outside the wheel actuator's width range {w_lo}..{w_hi} m",
+                    c.width_m
+                ));
+            }
+            if (c.radius_m - e.radius_m).abs() > 1e-9 || (c.width_m - e.width_m).abs() > 1e-9 {
+                return Err(format!(
+                    "{what} = ({} m, {} m) is not the grid's candidate ({} m, {} m)",
+                    c.radius_m, c.width_m, e.radius_m, e.width_m
+                ));
+            }
+        }
+        let terrains = self.grid.terrains();
+        let mut seen = std::collections::HashSet::new();
+        for (i, cell) in self.cells.iter().enumerate() {
+            let key = cell.key();
+            if !names.contains(cell.soil.as_str()) {
+                return Err(format!(
+                    "cells[{i}] ({key}): soil '{}' is not among the table's soils",
+                    cell.soil
+                ));
+            }
+            if !terrains.contains(&cell.terrain) {
+                return Err(format!(
+                    "cells[{i}] ({key}): terrain {} is not on the grid",
+                    cell.terrain
+                ));
+            }
+            if !seen.insert(key.clone()) {
+                return Err(format!("cells[{i}]: cell {key} is listed twice"));
+            }
+            if cell.metrics.len() != self.candidates.len() {
+                return Err(format!(
+                    "cell {key}: {} metric rows for {} candidates",
+                    cell.metrics.len(),
+                    self.candidates.len()
+                ));
+            }
+            for (j, m) in cell.metrics.iter().enumerate() {
+                m.validate(&format!("cell {key}, candidate {}", j + 1))
+                    .map_err(|e| e.to_string())?;
+            }
+        }
+        for s in &self.soils {
+            for t in &terrains {
+                let key = format!("{}/{t}", s.name);
+                if !seen.contains(&key) {
+                    return Err(format!(
+                        "cell {key} is missing (the cells must cover the grid)"
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Writes the table atomically (temporary file in the same folder, then rename).

@@ -39,7 +39,7 @@ struct Row {
 
 /// Reads a metrics CSV file.
 pub fn read_file(path: &Path) -> Result<Vec<ScenarioRows>> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = crate::fsio::read_regular(path)?;
     parse(&text, path)
 }
 
@@ -66,6 +66,9 @@ pub fn parse(text: &str, origin: &Path) -> Result<Vec<ScenarioRows>> {
         let row: Row = record
             .deserialize(Some(&headers))
             .map_err(|e| err(Some(line), format!("bad row: {e}")))?;
+        if row.scenario.is_empty() {
+            return Err(err(Some(line), "the scenario name is empty".into()));
+        }
         let what = format!("scenario '{}'", row.scenario);
         let metrics = Metrics {
             slip: row.slip,
@@ -85,7 +88,23 @@ pub fn parse(text: &str, origin: &Path) -> Result<Vec<ScenarioRows>> {
             line,
         };
         match out.iter_mut().find(|s| s.scenario == row.scenario) {
-            Some(s) => s.candidates.push(candidate),
+            Some(s) => {
+                if let Some(d) = s
+                    .candidates
+                    .iter()
+                    .find(|c| c.radius_m == candidate.radius_m && c.width_m == candidate.width_m)
+                {
+                    return Err(err(
+                        Some(line),
+                        format!(
+                            "{what}: candidate r = {} m, b = {} m is already on line {}; \
+                             each candidate appears once per scenario",
+                            candidate.radius_m, candidate.width_m, d.line
+                        ),
+                    ));
+                }
+                s.candidates.push(candidate)
+            }
             None => out.push(ScenarioRows {
                 scenario: row.scenario,
                 candidates: vec![candidate],

@@ -11,7 +11,8 @@ mod score;
 mod steady;
 
 pub use build::{
-    build, candidates, fingerprint, grid_soils, run_count, CandidateSimulator, MODEL_VERSION,
+    build, builtin_simulator, candidates, fingerprint, grid_soils, run_count, CandidateSimulator,
+    MODEL_VERSION,
 };
 pub use grid::{Candidate, CandidateSpec, Grid, RunSpec, TerrainKind};
 pub use lookup::{soil_distance, Cell, Hit, Miss, Query, Table, FORMAT};
@@ -20,28 +21,11 @@ pub use plant_sim::PlantSimulator;
 pub use score::{score, winner, Goodness, Metrics, Weights};
 pub use steady::{SteadyStateSimulator, WheelPoint};
 
-use crate::error::{Error, Result};
-use std::io::Write;
+use crate::error::Result;
 use std::path::Path;
 
-/// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so a
-/// reader sees either the old file or the whole new one.
+/// Writes `bytes` to `path` ([`crate::fsio::write_output`]): atomically for a regular
+/// file (a reader sees either the old file or the whole new one), through for a device.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| Error::io(dir, e))?;
-    tmp.write_all(bytes).map_err(|e| Error::io(path, e))?;
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let perms = std::fs::Permissions::from_mode(0o644);
-        tmp.as_file()
-            .set_permissions(perms)
-            .map_err(|e| Error::io(path, e))?;
-    }
-    tmp.as_file().sync_all().map_err(|e| Error::io(path, e))?;
-    tmp.persist(path).map_err(|e| Error::io(path, e.error))?;
-    Ok(())
+    crate::fsio::write_output(path, bytes)
 }

@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{non_negative, Error, Result};
+use crate::error::{in_range, non_negative, Error, Result};
 
 /// The three metrics of one candidate on one terrain (lower is better for each).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -21,9 +21,10 @@ pub struct Metrics {
 }
 
 impl Metrics {
-    /// Checks that every metric is finite and not negative; `what` names the row.
+    /// Checks that every metric is finite and not negative, slip at most 1; `what` names
+    /// the row.
     pub fn validate(&self, what: &str) -> Result<()> {
-        non_negative(format!("{what}: slip"), self.slip)?;
+        crate::error::in_range(format!("{what}: slip"), self.slip, 0.0, 1.0)?;
         non_negative(format!("{what}: egp_pa"), self.egp_pa)?;
         non_negative(format!("{what}: power_w"), self.power_w)?;
         Ok(())
@@ -72,12 +73,17 @@ impl Default for Weights {
     }
 }
 
+/// Largest metric weight (only ratios of weights matter).
+pub const MAX_WEIGHT: f64 = 1e6;
+
 impl Weights {
-    /// Checks that weights and floors are finite; weights ≥ 0 with a positive sum.
+    /// Checks that weights and floors are finite; weights 0..[`MAX_WEIGHT`] with a positive
+    /// sum.
     pub fn validate(&self) -> Result<()> {
-        non_negative("weights: slip", self.slip)?;
-        non_negative("weights: egp", self.egp)?;
-        non_negative("weights: power", self.power)?;
+        // Bounded so that a weighted sum of goodness values cannot overflow.
+        in_range("weights: slip", self.slip, 0.0, MAX_WEIGHT)?;
+        in_range("weights: egp", self.egp, 0.0, MAX_WEIGHT)?;
+        in_range("weights: power", self.power, 0.0, MAX_WEIGHT)?;
         crate::error::positive("weights: slip_floor", self.slip_floor)?;
         crate::error::positive("weights: egp_floor_pa", self.egp_floor_pa)?;
         crate::error::positive("weights: power_floor_w", self.power_floor_w)?;
@@ -94,7 +100,19 @@ impl Weights {
     /// Parses `slip=5,egp=1,power=1` (any subset; the rest keep their defaults).
     pub fn parse(text: &str) -> Result<Weights> {
         let mut w = Weights::default();
+        let mut seen: Vec<String> = Vec::new();
         for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+            if let Some((key, _)) = part.split_once('=') {
+                let key = key.trim().to_string();
+                if seen.contains(&key) {
+                    return Err(Error::InvalidParameter {
+                        what: format!("weights '{text}'"),
+                        value: f64::NAN,
+                        reason: format!("'{key}' is given twice; give each weight once"),
+                    });
+                }
+                seen.push(key);
+            }
             let (key, value) = part
                 .split_once('=')
                 .ok_or_else(|| Error::InvalidParameter {
@@ -154,7 +172,7 @@ pub fn score(metrics: &[Metrics], weights: &Weights) -> Result<Vec<Goodness>> {
     let live = || metrics.iter().filter(move |m| !m.stuck || !any_live);
     let min = |f: fn(&Metrics) -> f64| live().map(f).fold(f64::INFINITY, f64::min);
     let (s0, e0, p0) = (min(|m| m.slip), min(|m| m.egp_pa), min(|m| m.power_w));
-    Ok(metrics
+    let scored: Vec<Goodness> = metrics
         .iter()
         .map(|m| {
             let g_s = goodness(m.slip, s0, weights.slip_floor);
@@ -168,7 +186,19 @@ pub fn score(metrics: &[Metrics], weights: &Weights) -> Result<Vec<Goodness>> {
                     .then_some(weights.slip * g_s + weights.egp * g_e + weights.power * g_p),
             }
         })
-        .collect())
+        .collect();
+    // Metrics far apart (e.g. 1e300 Pa against 1 Pa) would overflow the sum and pick a
+    // wrong winner.
+    if let Some(i) = scored.iter().position(|g| {
+        !(g.slip.is_finite() && g.egp.is_finite() && g.power.is_finite())
+            || g.total.is_some_and(|t| !t.is_finite())
+    }) {
+        return Err(Error::NoSolution(format!(
+            "candidate {}: its goodness overflows (metrics too far apart to compare)",
+            i + 1
+        )));
+    }
+    Ok(scored)
 }
 
 /// Index of the winner (highest total; the first on a tie), or `None` if all are stuck.

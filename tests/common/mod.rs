@@ -74,9 +74,12 @@ pub fn table() -> Table {
             cells.push(Cell::new(&s.name, t, metrics_for(w, slip), &g, &cands).unwrap());
         }
     }
+    // Named after the quasi-static model so the fingerprint (which a loaded table must match)
+    // is a real one; the metrics are still the hand-made ones above.
+    let sim = wheel_reconfig::table::SteadyStateSimulator::default();
     Table::new(
-        "test-fingerprint".into(),
-        "hand-made".into(),
+        wheel_reconfig::table::fingerprint(&g, &soils, &sim),
+        "steady".into(),
         "tests/common".into(),
         g,
         soils,
