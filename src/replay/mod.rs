@@ -42,6 +42,8 @@ use trace::Trace;
 const PLOT_POINTS: usize = 4000;
 /// Most on-demand answers remembered.
 const MEMO_SIZE: usize = 256;
+/// More on-demand simulations than this in one replay are reported (each costs a plant run).
+const MANY_SIMULATIONS: u64 = 50;
 /// Most reconfigurations listed in the report.
 const MAX_LISTED: usize = 10_000;
 /// Stuck: slip threshold and window (as the plant's own run metric).
@@ -274,6 +276,8 @@ pub struct Engine {
     plant_stopped: Option<(f64, String)>,
     /// On-demand answers given so far (bounded).
     sim_memo: HashMap<OnDemandKey, SimOutcome>,
+    /// On-demand simulations actually run (memo misses).
+    sims_run: u64,
 }
 
 /// A recorded message to compare with the replay, and its topic.
@@ -345,6 +349,7 @@ impl Engine {
             pending: VecDeque::new(),
             plant_stopped: None,
             sim_memo: HashMap::new(),
+            sims_run: 0,
             cfg,
         })
     }
@@ -660,6 +665,7 @@ impl Engine {
             Ok(cell) => SimOutcome::Done(cell),
             Err(e) => SimOutcome::Failed(e.to_string()),
         };
+        self.sims_run += 1;
         if self.sim_memo.len() >= MEMO_SIZE {
             self.sim_memo.clear();
         }
@@ -960,6 +966,15 @@ impl Engine {
     /// Finishes at `end_ns` (events up to it are run) and builds the report.
     pub fn finish(mut self, end_ns: u64, out: &mut dyn Emit) -> Result<Finished> {
         self.advance_to(end_ns.saturating_add(1), out)?;
+        if self.sims_run > MANY_SIMULATIONS {
+            let msg = format!(
+                "{} on-demand simulations ran (distinct estimated soils or terrains outside the \
+                 table): they dominate the replay's time, as they would load the rover; \
+                 consider adding those soils to the table grid",
+                self.sims_run
+            );
+            self.warn(&msg);
+        }
         self.flush_pending(u64::MAX);
         if let Some((since, why)) = self.stuck_open.take() {
             let t = self.secs(self.now_ns);
