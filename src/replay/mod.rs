@@ -26,7 +26,7 @@ use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::sync::Arc;
 
 use crate::control::{Controller, ControllerParams, Request, SimOutcome, Step};
-use crate::error::{positive, Result};
+use crate::error::{in_range, Result};
 use crate::msgs::{
     Header, PlantState as PlantStateMsg, PwmSetpoint, TerrainClass, Validate, WheelReconfig,
     WheelState,
@@ -42,12 +42,21 @@ use trace::Trace;
 const PLOT_POINTS: usize = 4000;
 /// Most on-demand answers remembered.
 const MEMO_SIZE: usize = 256;
+/// More on-demand simulations than this in one replay are reported (each costs a plant run).
+const MANY_SIMULATIONS: u64 = 50;
 /// Most reconfigurations listed in the report.
 const MAX_LISTED: usize = 10_000;
 /// Stuck: slip threshold and window (as the plant's own run metric).
 const STUCK_SLIP: f64 = 0.9;
 const STUCK_WINDOW_S: f64 = 2.0;
 const STUCK_PROGRESS_M: f64 = 0.005;
+
+/// Bounds of the replay's step and rates (a period must be a whole number of nanoseconds
+/// well above zero, and a rate above the plant step's is pointless).
+pub const MIN_DT_S: f64 = 1e-5;
+pub const MAX_DT_S: f64 = 0.1;
+pub const MIN_RATE_HZ: f64 = 0.01;
+pub const MAX_RATE_HZ: f64 = 10_000.0;
 
 /// Replay settings.
 #[derive(Debug, Clone)]
@@ -72,10 +81,21 @@ impl ReplayConfig {
     pub fn validate(&self) -> Result<()> {
         self.params.validate()?;
         self.rover.validate()?;
-        positive("dt_s", self.dt_s)?;
-        positive("tick_hz", self.tick_hz)?;
-        positive("wheel_state_hz", self.wheel_state_hz)?;
-        positive("plant_state_hz", self.plant_state_hz)?;
+        // Bounded work: a step or period that rounds to nothing would never advance.
+        in_range("--dt (plant step, s)", self.dt_s, MIN_DT_S, MAX_DT_S)?;
+        in_range("--tick-hz", self.tick_hz, MIN_RATE_HZ, MAX_RATE_HZ)?;
+        in_range(
+            "--wheel-state-hz",
+            self.wheel_state_hz,
+            MIN_RATE_HZ,
+            MAX_RATE_HZ,
+        )?;
+        in_range(
+            "--plant-state-hz",
+            self.plant_state_hz,
+            MIN_RATE_HZ,
+            MAX_RATE_HZ,
+        )?;
         Ok(())
     }
 }
@@ -256,6 +276,8 @@ pub struct Engine {
     plant_stopped: Option<(f64, String)>,
     /// On-demand answers given so far (bounded).
     sim_memo: HashMap<OnDemandKey, SimOutcome>,
+    /// On-demand simulations actually run (memo misses).
+    sims_run: u64,
 }
 
 /// A recorded message to compare with the replay, and its topic.
@@ -327,6 +349,7 @@ impl Engine {
             pending: VecDeque::new(),
             plant_stopped: None,
             sim_memo: HashMap::new(),
+            sims_run: 0,
             cfg,
         })
     }
@@ -597,7 +620,15 @@ impl Engine {
                         .push(format!("{} at {t:.3} s: {}", r.topic, r.reason));
                 }
             }
-            if let Some(rc) = step.reconfig {
+            // The last check before a command leaves (crate::control::guard).
+            let guarded = step
+                .reconfig
+                .map(|rc| crate::control::safe_command(&rc, &self.cfg.rover.actuator));
+            if let Some(Err(why)) = &guarded {
+                let msg = format!("wheel command not published, wheels hold: {why}");
+                self.warn(&msg);
+            }
+            if let Some(Ok(rc)) = guarded {
                 self.on_reconfig(&rc);
                 out.emit(self.now_ns, Output::WheelReconfig(rc))?;
             }
@@ -634,6 +665,7 @@ impl Engine {
             Ok(cell) => SimOutcome::Done(cell),
             Err(e) => SimOutcome::Failed(e.to_string()),
         };
+        self.sims_run += 1;
         if self.sim_memo.len() >= MEMO_SIZE {
             self.sim_memo.clear();
         }
@@ -934,6 +966,15 @@ impl Engine {
     /// Finishes at `end_ns` (events up to it are run) and builds the report.
     pub fn finish(mut self, end_ns: u64, out: &mut dyn Emit) -> Result<Finished> {
         self.advance_to(end_ns.saturating_add(1), out)?;
+        if self.sims_run > MANY_SIMULATIONS {
+            let msg = format!(
+                "{} on-demand simulations ran (distinct estimated soils or terrains outside the \
+                 table): they dominate the replay's time, as they would load the rover; \
+                 consider adding those soils to the table grid",
+                self.sims_run
+            );
+            self.warn(&msg);
+        }
         self.flush_pending(u64::MAX);
         if let Some((since, why)) = self.stuck_open.take() {
             let t = self.secs(self.now_ns);
