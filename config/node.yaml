@@ -1,14 +1,18 @@
-# Parameters of `wheel-reconfig node` (ROS 2 parameter file; SPEC §3).
+# Parameters of `wheel-reconfig node` (ROS 2 parameter file): every parameter at its
+# built-in default (the node runs without this file; a test keeps the two equal).
 # Use:  wheel-reconfig node --params-file config/node.yaml
 #   or: wheel-reconfig node --ros-args --params-file config/node.yaml -p dwell_time_s:=2.0
 #       -r __ns:=/rover -r __node:=wheel_reconfig -r terrain_class:=/perception/terrain
-# The top-level key is the node name (also accepted: /ns/node or /**). Unknown names and
-# bad values stop the node with an error naming the parameter. ROS_DOMAIN_ID is read from
-# the environment (0-232). Topics (terrain_class, wheel_state, wheel_reconfig, pwm_setpoint)
-# are relative to the node namespace; /diagnostics is absolute. Rename them with -r.
+# The top-level key names the node as ROS does: `wheel_reconfig` (= /wheel_reconfig, root
+# namespace), /rover/wheel_reconfig, /**/wheel_reconfig or /** (every node); nested namespace
+# keys work too. Sections for other nodes and undeclared names are ignored with a warning;
+# a bad value for a declared name stops the node with an error naming it. ROS_DOMAIN_ID is
+# read from the environment (0-232). Topics (terrain_class, wheel_state, wheel_reconfig,
+# pwm_setpoint) are relative to the node namespace; /diagnostics is absolute. Rename with -r.
+# `ros2 param describe` shows each parameter's type, range and whether it is read-only.
 wheel_reconfig:
   ros__parameters:
-    table_file: config/lookup_table.yaml   # look-up table (made by `wheel-reconfig table build`)
+    table_file: ""                 # look-up table (made by `wheel-reconfig table build`); "" = built-in
     table_fingerprint: ""          # expected table fingerprint; "" = not checked
     wheel_names: [front_left, middle_left, rear_left, front_right, middle_right, rear_right]
     frame_id: base_link            # frame_id of published headers
@@ -60,3 +64,4 @@ wheel_reconfig:
       wheel_state: reliable
       pwm_setpoint: reliable
       depth: 10                    # keep-last depth of reliable topics
+    use_sim_time: false            # follow /clock (rosgraph_msgs/msg/Clock) instead of the wall clock

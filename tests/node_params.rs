@@ -20,6 +20,15 @@ fn resolved(args: &[&str], domain: Option<&str>) -> Value {
     serde_json::from_slice(&out).unwrap()
 }
 
+fn warnings(v: &Value) -> Vec<String> {
+    v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap().to_string())
+        .collect()
+}
+
 fn fails(args: &[&str], domain: Option<&str>) -> String {
     let mut c = node();
     if let Some(d) = domain {
@@ -97,23 +106,32 @@ fn params_file_then_command_line_overrides() {
 }
 
 #[test]
-fn typo_in_a_params_file_names_the_parameter_file_and_line() {
+fn undeclared_name_in_a_params_file_is_a_warning_naming_file_and_line() {
     let dir = tempfile::tempdir().unwrap();
     let f = dir.path().join("p.yaml");
     std::fs::write(
         &f,
-        "wheel_reconfig:\n  ros__parameters:\n    dwell_time_s: 1.0\n    hysterisis: 0.2\n",
+        "wheel_reconfig:\n  ros__parameters:\n    dwell_time_s: 1.5\n    hysterisis: 0.2\n",
     )
     .unwrap();
-    let e = fails(&["--params-file", f.to_str().unwrap()], None);
-    assert!(e.contains("unknown parameter 'hysterisis'"), "{e}");
-    assert!(e.contains("p.yaml:4"), "{e}");
+    let v = resolved(&["--params-file", f.to_str().unwrap()], None);
+    assert_eq!(v["dwell_time_s"], 1.5);
+    assert_eq!(v["hysteresis"], 0.1);
+    let w = warnings(&v);
+    assert!(
+        w.iter()
+            .any(|w| w.contains("'hysterisis' is not a parameter") && w.contains("p.yaml:4")),
+        "{w:?}"
+    );
 }
 
 #[test]
 fn bad_values_and_domain_ids_are_errors() {
     let e = fails(&["--ros-args", "-p", "dwell_time_s:=soon"], None);
-    assert!(e.contains("'dwell_time_s'") && e.contains("number"), "{e}");
+    assert!(
+        e.contains("'dwell_time_s'") && e.contains("expected double"),
+        "{e}"
+    );
     let e = fails(&["--ros-args", "-p", "confidence_threshold:=1.5"], None);
     assert!(e.contains("confidence_threshold"), "{e}");
     let e = fails(&["--ros-args", "-p", "stale_action:=panic"], None);
@@ -124,6 +142,20 @@ fn bad_values_and_domain_ids_are_errors() {
     assert!(e.contains("ROS_DOMAIN_ID"), "{e}");
     let e = fails(&["--ros-args", "-r", "__ns:=/bad//ns"], None);
     assert!(e.contains("namespace"), "{e}");
-    let e = fails(&["--ros-args", "--log-level", "debug"], None);
-    assert!(e.contains("--log-level"), "{e}");
+    let e = fails(&["--ros-args", "--log-level", "loud"], None);
+    assert!(
+        e.contains("--log-level") && e.contains("unknown level"),
+        "{e}"
+    );
+    let e = fails(&["--ros-args", "--frobnicate"], None);
+    assert!(e.contains("unsupported ROS argument '--frobnicate'"), "{e}");
+    // A declared name with a bad value in a file stops the node, naming file and line.
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("p.yaml");
+    std::fs::write(&f, "/**:\n  ros__parameters:\n    hysteresis: 0.9\n").unwrap();
+    let e = fails(&["--params-file", f.to_str().unwrap()], None);
+    assert!(
+        e.contains("p.yaml:3") && e.contains("hysteresis") && e.contains("from 0 to 0.5"),
+        "{e}"
+    );
 }

@@ -9,6 +9,7 @@
 //! when `ROS_DISTRO` differs from the build.
 
 pub mod dds;
+pub mod names;
 pub mod node;
 pub mod params;
 pub mod plant_node;

@@ -147,13 +147,12 @@ impl LatchedPublisher {
 
 /// Runs the node until SIGINT/SIGTERM.
 pub fn run(cfg: NodeConfig) -> anyhow::Result<()> {
-    let table =
-        Table::load(&cfg.table_file, cfg.table_fingerprint.as_deref()).with_context(|| {
-            format!(
-                "loading the table (parameter table_file = {})",
-                cfg.table_file.display()
-            )
-        })?;
+    let table = cfg.load_table().with_context(|| {
+        format!(
+            "loading the table (parameter table_file = {})",
+            cfg.table_origin()
+        )
+    })?;
     let rt = dds::runtime()?;
     rt.block_on(serve(cfg, Arc::new(table)))
 }

@@ -18,6 +18,7 @@ use rand_chacha::ChaCha8Rng;
 use ros2_client::Publisher;
 use serde::Serialize;
 
+use super::names::NodeNames;
 use super::params::{self, InputQos, RosArgs};
 use super::{dds, qos};
 use crate::error::{Error, Result};
@@ -109,18 +110,17 @@ impl PlantNodeConfig {
                 "--params-file: the plant takes its settings as command-line flags".into(),
             ));
         }
-        let (namespace, node_name, remaps) = names(ros, "wheel_plant")?;
-        let topic = |default: &str| remapped(&namespace, &node_name, &remaps, default);
+        let names = NodeNames::new(ros, "wheel_plant")?;
         Ok(PlantNodeConfig {
             topics: PlantTopics {
-                wheel_state: topic("wheel_state"),
-                terrain_class: topic("terrain_class"),
-                wheel_reconfig: topic("wheel_reconfig"),
-                pwm_setpoint: topic("pwm_setpoint"),
-                clock: topic("/clock"),
+                wheel_state: names.topic("wheel_state")?,
+                terrain_class: names.topic("terrain_class")?,
+                wheel_reconfig: names.topic("wheel_reconfig")?,
+                pwm_setpoint: names.topic("pwm_setpoint")?,
+                clock: names.topic("/clock")?,
             },
-            node_name,
-            namespace,
+            node_name: names.node_name,
+            namespace: names.namespace,
             domain_id: params::domain_id_from(domain)?,
             course,
             rover: None,
@@ -182,58 +182,6 @@ impl PlantNodeConfig {
         }
         Ok(())
     }
-}
-
-type Remaps = Vec<(String, String)>;
-
-/// Namespace, node name and topic remaps from `-r` rules (shared by plant and recorder).
-pub(crate) fn names(ros: &RosArgs, default_node: &str) -> Result<(String, String, Remaps)> {
-    let mut ns = "/".to_string();
-    let mut node = default_node.to_string();
-    let mut remaps = Vec::new();
-    for (from, to) in &ros.remaps {
-        let from = from.rsplit(':').next().unwrap_or(from);
-        match from {
-            "__ns" => ns = to.clone(),
-            "__node" | "__name" => node = to.clone(),
-            _ => remaps.push((from.to_string(), to.clone())),
-        }
-    }
-    if !ns.starts_with('/') {
-        ns = format!("/{ns}");
-    }
-    if ns.len() > 1 {
-        ns = ns.trim_end_matches('/').to_string();
-    }
-    let ok = |s: &str| {
-        !s.is_empty()
-            && !s.contains("//")
-            && s.chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '/')
-    };
-    if !ok(&ns) {
-        return Err(cfg_err(
-            "--ros-args",
-            format!("namespace '{ns}' is not a valid ROS name"),
-        ));
-    }
-    if !ok(&node) || node.contains('/') {
-        return Err(cfg_err(
-            "--ros-args",
-            format!("node name '{node}' is not a valid ROS name"),
-        ));
-    }
-    Ok((ns, node, remaps))
-}
-
-/// Resolves `default` in the namespace, then applies the first matching remap.
-pub(crate) fn remapped(ns: &str, node: &str, remaps: &Remaps, default: &str) -> String {
-    let resolved = params::resolve(ns, node, default);
-    remaps
-        .iter()
-        .find(|(from, _)| params::resolve(ns, node, from) == resolved)
-        .map(|(_, to)| params::resolve(ns, node, to))
-        .unwrap_or(resolved)
 }
 
 /// Ground truth of a course: soil, declared slope and obstacles by x.

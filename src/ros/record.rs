@@ -11,8 +11,8 @@ use ros2_client::{Name, Node};
 use serde::Serialize;
 use tokio::sync::mpsc;
 
+use super::names::NodeNames;
 use super::params::RosArgs;
-use super::plant_node::{names, remapped};
 use super::{dds, qos};
 use crate::bag::{BagWriter, QosProfile, WriterOptions};
 use crate::error::{Error, Result};
@@ -109,7 +109,7 @@ impl RecordConfig {
         domain: Option<&str>,
         duration_s: Option<f64>,
     ) -> Result<RecordConfig> {
-        let (namespace, node_name, remaps) = names(ros, "wheel_record")?;
+        let names = NodeNames::new(ros, "wheel_record")?;
         let specs: Vec<String> = if specs.is_empty() {
             DEFAULT_TOPICS.iter().map(|s| s.to_string()).collect()
         } else {
@@ -141,7 +141,7 @@ impl RecordConfig {
                     })?,
                 ),
             };
-            let full = remapped(&namespace, &node_name, &remaps, name);
+            let full = names.topic(name)?;
             if topics.iter().any(|(n, _)| *n == full) {
                 return Err(bad(format!("'{full}' given twice")));
             }
@@ -159,8 +159,8 @@ impl RecordConfig {
         Ok(RecordConfig {
             out,
             domain_id: crate::ros::params::domain_id_from(domain)?,
-            namespace,
-            node_name,
+            namespace: names.namespace,
+            node_name: names.node_name,
             topics,
             duration_s,
             best_effort: false,

@@ -236,6 +236,25 @@ impl Table {
         Ok(t)
     }
 
+    /// Parses a table from YAML text (`origin` names it in errors); as [`Table::load`].
+    pub fn from_yaml(
+        text: &str,
+        origin: &str,
+        expected_fingerprint: Option<&str>,
+    ) -> Result<Table> {
+        let dir = tempfile::tempdir().map_err(|e| Error::io(origin, e))?;
+        let path = dir.path().join("table.yaml");
+        std::fs::write(&path, text).map_err(|e| Error::io(origin, e))?;
+        Table::load(&path, expected_fingerprint).map_err(|e| match e {
+            Error::Config { line, msg, .. } => Error::Config {
+                file: origin.into(),
+                line,
+                msg,
+            },
+            other => other,
+        })
+    }
+
     /// Writes the table atomically (temporary file in the same folder, then rename).
     pub fn save(&self, path: &Path) -> Result<()> {
         let text = serde_yaml::to_string(self).map_err(|e| Error::Config {
