@@ -195,6 +195,23 @@ impl Controller {
     pub fn params(&self) -> &ControllerParams {
         &self.p
     }
+
+    /// Replaces the parameters (a live parameter set); they apply from the next step. The
+    /// wheel names and the cache size shape the controller's state and cannot change.
+    pub fn set_params(&mut self, params: ControllerParams) -> Result<()> {
+        params.validate()?;
+        if params.wheel_names != self.p.wheel_names || params.cache_size != self.p.cache_size {
+            return Err(crate::error::Error::InvalidParameter {
+                what: "wheel_names/cache_size".into(),
+                value: params.cache_size as f64,
+                reason: "cannot change while the controller runs".into(),
+            });
+        }
+        // Expected loads depend on the wheel load, speed and motor: solve them afresh.
+        self.loads.clear();
+        self.p = params;
+        Ok(())
+    }
     pub fn table(&self) -> &Arc<Table> {
         &self.table
     }

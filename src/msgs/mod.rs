@@ -8,6 +8,7 @@
 //! built from the `.msg` files with `include_str!` so the two cannot drift.
 
 mod cdr;
+pub mod parameter;
 mod plant;
 mod standard;
 mod validate;

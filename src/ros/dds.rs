@@ -23,7 +23,12 @@ pub fn participant(domain_id: u16, namespace: &str, name: &str) -> anyhow::Resul
     let node_name = NodeName::new(namespace, name)
         .map_err(|e| anyhow!("node name {namespace}/{name}: {e:?}"))?;
     let node = context
-        .new_node(node_name, NodeOptions::new().enable_rosout(false))
+        .new_node(
+            node_name,
+            NodeOptions::new()
+                .enable_rosout(false)
+                .start_parameter_services(false),
+        )
         .map_err(|e| anyhow!("creating the node: {e:?}"))?;
     Ok((context, node))
 }

@@ -11,6 +11,7 @@
 pub mod dds;
 pub mod names;
 pub mod node;
+pub mod param_services;
 pub mod params;
 pub mod plant_node;
 pub mod qos;

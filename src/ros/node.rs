@@ -191,6 +191,7 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         cfg.latch_single_sample,
         Duration::from_secs_f64(cfg.latch_swap_delay_s),
     )?;
+    let mut param_rx = super::param_services::spawn(&context, &mut node, &cfg)?;
     let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
     let spin_task = tokio::spawn(async move {
         if let Err(e) = spinner.spin().await {
@@ -252,6 +253,12 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
                 None => break,
             },
             Some((key, outcome)) = sim_rx.recv() => ctl.on_simulated(now_ns(), &key, outcome),
+            Some(next) = param_rx.recv() => {
+                if let Err(e) = ctl.set_params(next.controller) {
+                    tracing::warn!("parameter set not applied: {e}");
+                }
+                Step::default()
+            }
             _ = pwm_tick.tick() => {
                 if let Err(e) = reconfig_pub.maintain() {
                     shell.publish_errors += 1;

@@ -1,0 +1,6 @@
+# Parameters of one node that were added, changed or deleted at `stamp`.
+builtin_interfaces/Time stamp
+string node
+Parameter[] new_parameters
+Parameter[] changed_parameters
+Parameter[] deleted_parameters

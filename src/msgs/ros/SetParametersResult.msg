@@ -1,0 +1,3 @@
+# Whether a set was applied, and why not.
+bool successful
+string reason
