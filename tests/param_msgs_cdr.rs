@@ -42,7 +42,7 @@ fn rcl_interfaces_types_match_rosbags_byte_for_byte_both_ways() {
         name: "dwell_time_s".into(),
         value: value(),
     };
-    let entries = vec![
+    let entries = [
         entry(value()),
         entry(p.clone()),
         entry(ParameterEvent {
