@@ -10,7 +10,7 @@
 # read from the environment (0-232). Topics (terrain_class, wheel_state, wheel_reconfig,
 # pwm_setpoint) are relative to the node namespace; /diagnostics is absolute. Rename with -r.
 # `ros2 param describe` shows each parameter's type, range and whether it is read-only.
-wheel_reconfig:
+/**/wheel_reconfig:                # this node in any namespace (launch files set one)
   ros__parameters:
     table_file: ""                 # look-up table (made by `wheel-reconfig table build`); "" = built-in
     table_fingerprint: ""          # expected table fingerprint; "" = not checked

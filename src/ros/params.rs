@@ -811,7 +811,7 @@ mod tests {
     #[test]
     fn shipped_file_is_every_parameter_at_its_default() {
         let doc: Value = serde_yaml::from_str(NODE_YAML).unwrap();
-        let params = &doc["wheel_reconfig"]["ros__parameters"];
+        let params = &doc["/**/wheel_reconfig"]["ros__parameters"];
         let mut flat = Vec::new();
         flatten("", params, &mut flat);
         let names: Vec<&str> = flat.iter().map(|(n, _)| n.as_str()).collect();
