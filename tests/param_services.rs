@@ -398,3 +398,93 @@ fn enhanced_mapping_client_gets_and_sets() {
     assert_eq!(after, [4.0, 0.1]);
     assert_eq!(desc, [("hysteresis".to_string(), false, vec![0.0, 0.5])]);
 }
+
+/// rmw_fastrtps_cpp's requests carry the client's reply-reader GUID as related sample
+/// identity (sequence number unknown); the reply must carry back that GUID with the request
+/// sample's own sequence number, which is how that client matches it.
+#[test]
+fn fast_dds_style_related_identity_is_answered_as_rmw_fastrtps_does() {
+    use ros2_client::rcl_interfaces as ri;
+    use rustdds::rpc::SampleIdentity;
+    use rustdds::{no_key, DomainParticipant, QosPolicyBuilder, SequenceNumber, TopicKind};
+    let (d, _lock) = domain();
+    let dir = tempfile::tempdir().unwrap();
+    let node = start_node(dir.path(), d, "/");
+    let dp = DomainParticipant::new(d).unwrap();
+    let qos = QosPolicyBuilder::new()
+        .reliability(rustdds::policy::Reliability::Reliable {
+            max_blocking_time: rustdds::Duration::from_millis(100),
+        })
+        .history(rustdds::policy::History::KeepLast { depth: 10 })
+        .build();
+    let rq = dp
+        .create_topic(
+            "rq/wheel_reconfig/get_parametersRequest".into(),
+            "rcl_interfaces::srv::dds_::GetParameters_Request_".into(),
+            &qos,
+            TopicKind::NoKey,
+        )
+        .unwrap();
+    let rr = dp
+        .create_topic(
+            "rr/wheel_reconfig/get_parametersReply".into(),
+            "rcl_interfaces::srv::dds_::GetParameters_Response_".into(),
+            &qos,
+            TopicKind::NoKey,
+        )
+        .unwrap();
+    let w: no_key::DataWriterCdr<ri::GetParametersRequest> = dp
+        .create_publisher(&qos)
+        .unwrap()
+        .create_datawriter_no_key_cdr(&rq, None)
+        .unwrap();
+    let r: no_key::SimpleDataReaderCdr<ri::GetParametersResponse> = dp
+        .create_subscriber(&qos)
+        .unwrap()
+        .create_simple_datareader_no_key(&rr, None)
+        .unwrap();
+    // RustDDS's no-key writer cannot tell when it is matched, and the node's reply writer
+    // matches our reader independently: a request sent before both are matched is lost
+    // (volatile), so send again until a reply comes, as a client's retry would.
+    let end = Instant::now() + Duration::from_secs(30);
+    let mut sent = Vec::new();
+    let mut got = None;
+    while got.is_none() && Instant::now() < end {
+        let related = SampleIdentity {
+            writer_guid: r.guid(),
+            sequence_number: SequenceNumber::UNKNOWN,
+        };
+        let opts = rustdds::WriteOptionsBuilder::new()
+            .related_sample_identity(related)
+            .build();
+        let id = w
+            .write_with_options(
+                ri::GetParametersRequest {
+                    names: vec!["dwell_time_s".into()],
+                },
+                opts,
+            )
+            .unwrap();
+        sent.push(id.sequence_number);
+        let wait = Instant::now() + Duration::from_millis(500);
+        while got.is_none() && Instant::now() < wait {
+            r.drain_read_notifications();
+            if let Ok(Some(dcc)) = r.try_take_one() {
+                got = Some((dcc.related_sample_identity(), dcc.into_value()));
+            } else {
+                std::thread::sleep(Duration::from_millis(5));
+            }
+        }
+    }
+    let log = std::fs::read_to_string(&node.1).unwrap_or_default();
+    let (related, reply) = got.unwrap_or_else(|| panic!("no reply\n{log}"));
+    let related = related.expect("reply without related sample identity");
+    assert_eq!(related.writer_guid, r.guid(), "the client's reply reader");
+    assert!(
+        sent.contains(&related.sequence_number),
+        "the request's own number: {:?} not in {sent:?}",
+        related.sequence_number
+    );
+    assert_eq!(reply.values.len(), 1);
+    assert_eq!(reply.values[0].double_value, 0.3);
+}

@@ -28,7 +28,7 @@ use futures::StreamExt;
 use ros2_client::{Context, Node, Publisher};
 use rustdds::no_key::{self, DeserializedCacheChange};
 use rustdds::rpc::SampleIdentity;
-use rustdds::{QosPolicies, RepresentationIdentifier, SequenceNumber, TopicKind};
+use rustdds::{QosPolicies, RepresentationIdentifier, TopicKind};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use tokio::sync::mpsc;
 
@@ -385,17 +385,25 @@ fn unwrap_request<R: DeserializeOwned>(
         writer_guid: dcc.writer_guid(),
         sequence_number: dcc.sequence_number,
     };
-    if let Some(mut id) = dcc.related_sample_identity() {
-        // Some Fast DDS versions leave the sequence number unknown: use the sample's own.
-        if id.sequence_number == SequenceNumber::UNKNOWN {
-            id.sequence_number = dcc.sequence_number;
-        }
+    if let Some(related) = dcc.related_sample_identity() {
+        // As rmw_fastrtps_cpp's server: the client's id from the related identity (Fast DDS
+        // puts its reply reader there), the request sample's own sequence number.
+        let id = SampleIdentity {
+            writer_guid: if related.writer_guid == rustdds::GUID::GUID_UNKNOWN {
+                own.writer_guid
+            } else {
+                related.writer_guid
+            },
+            sequence_number: own.sequence_number,
+        };
         let sample = dcc.into_value();
         return decode_body::<R>(&sample).map(|r| (ReplyTo::Enhanced(id), r));
     }
     let sample = dcc.into_value();
     match decode_body::<(CycloneHeader, R)>(&sample) {
-        Ok((h, r)) => Ok((ReplyTo::Cyclone(h), r)),
+        // rmw_cyclonedds_cpp numbers requests from 1.
+        Ok((h, r)) if h.sequence > 0 => Ok((ReplyTo::Cyclone(h), r)),
+        Ok(_) => decode_body::<R>(&sample).map(|r| (ReplyTo::Enhanced(own), r)),
         Err(cyclone_err) => decode_body::<R>(&sample)
             .map(|r| (ReplyTo::Enhanced(own), r))
             .map_err(|_| cyclone_err),
