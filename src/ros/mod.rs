@@ -9,7 +9,9 @@
 //! when `ROS_DISTRO` differs from the build.
 
 pub mod dds;
+pub mod names;
 pub mod node;
+pub mod param_services;
 pub mod params;
 pub mod plant_node;
 pub mod qos;

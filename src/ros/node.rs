@@ -147,13 +147,12 @@ impl LatchedPublisher {
 
 /// Runs the node until SIGINT/SIGTERM.
 pub fn run(cfg: NodeConfig) -> anyhow::Result<()> {
-    let table =
-        Table::load(&cfg.table_file, cfg.table_fingerprint.as_deref()).with_context(|| {
-            format!(
-                "loading the table (parameter table_file = {})",
-                cfg.table_file.display()
-            )
-        })?;
+    let table = cfg.load_table().with_context(|| {
+        format!(
+            "loading the table (parameter table_file = {})",
+            cfg.table_origin()
+        )
+    })?;
     let rt = dds::runtime()?;
     rt.block_on(serve(cfg, Arc::new(table)))
 }
@@ -192,6 +191,7 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         cfg.latch_single_sample,
         Duration::from_secs_f64(cfg.latch_swap_delay_s),
     )?;
+    let mut param_rx = super::param_services::spawn(&context, &mut node, &cfg)?;
     let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
     let spin_task = tokio::spawn(async move {
         if let Err(e) = spinner.spin().await {
@@ -253,6 +253,12 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
                 None => break,
             },
             Some((key, outcome)) = sim_rx.recv() => ctl.on_simulated(now_ns(), &key, outcome),
+            Some(next) = param_rx.recv() => {
+                if let Err(e) = ctl.set_params(next.controller) {
+                    tracing::warn!("parameter set not applied: {e}");
+                }
+                Step::default()
+            }
             _ = pwm_tick.tick() => {
                 if let Err(e) = reconfig_pub.maintain() {
                     shell.publish_errors += 1;
