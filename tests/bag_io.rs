@@ -53,6 +53,9 @@ type Case = (
 /// Counts, types and compression as documented in ../shared/bags/README.md.
 #[test]
 fn info_lists_every_shared_bag_as_documented() {
+    if cli_support::shared_bags().is_none() {
+        return;
+    }
     let cases: &[Case] = &[
         (
             "rosbag2/talker",
@@ -136,6 +139,9 @@ fn info_lists_every_shared_bag_as_documented() {
 
 #[test]
 fn text_output_names_topics_and_counts() {
+    if cli_support::shared_bags().is_none() {
+        return;
+    }
     let out = Command::cargo_bin("wheel-reconfig")
         .unwrap()
         .args(["bag", "info"])
@@ -543,6 +549,9 @@ fn cli_fails_naming(path: &Path) {
 
 #[test]
 fn truncated_bags_are_errors_naming_the_file() {
+    if cli_support::shared_bags().is_none() {
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     for src in [
         "rosbag2/talker/talker.mcap",
@@ -592,6 +601,9 @@ fn flip_chunk_bytes(bytes: &[u8], dir: &Path, crc_expected: bool) -> usize {
 
 #[test]
 fn corrupt_chunks_are_errors() {
+    if cli_support::shared_bags().is_none() {
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     for (src, crc) in [
         ("rosbag2/cdr_test/cdr_test_0.mcap", false),
@@ -716,6 +728,9 @@ fn qos_yaml_matches_rosbag2_text() {
 
 #[test]
 fn byte_flips_anywhere_are_errors_naming_the_file_or_readable() {
+    if cli_support::shared_bags().is_none() {
+        return;
+    }
     // Every 7th byte of the talker bag (header, chunk, summary, footer) flipped: reading
     // either fails with an error naming the file or still yields messages; never a panic.
     // (An exhaustive run over all bytes of the three rosbag2 bags found no panic either.)
@@ -743,6 +758,9 @@ fn byte_flips_anywhere_are_errors_naming_the_file_or_readable() {
 
 #[test]
 fn third_party_channels_pass_through_unchanged() {
+    if cli_support::shared_bags().is_none() {
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("copy.mcap");
     let mut r = BagReader::open(Path::new(SHARED).join("rosbag2/talker")).unwrap();

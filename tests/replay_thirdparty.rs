@@ -28,6 +28,9 @@ fn counts(mcap: &str) -> Value {
 
 #[test]
 fn third_party_bags_report_no_terrain_and_pass_channels_through() {
+    if cli_support::shared_bags().is_none() {
+        return;
+    }
     let cases = [
         ("rosbag2/talker", "rosbag2/talker/talker.mcap"),
         (

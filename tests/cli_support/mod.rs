@@ -40,3 +40,18 @@ where
         .unwrap();
     json_stdout(&out, &what)
 }
+
+/// The third-party bags beside the checkout (`../shared/bags`), or `None` with a message
+/// saying the test is skipped (a clone alone does not have them).
+pub fn shared_bags() -> Option<std::path::PathBuf> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/bags");
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        eprintln!(
+            "skipped: {} is absent (the third-party bags are only beside the project checkout)",
+            dir.display()
+        );
+        None
+    }
+}
