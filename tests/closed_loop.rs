@@ -189,12 +189,11 @@ fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
         let m = m.unwrap();
         *counts.entry(m.topic.to_string()).or_default() += 1;
         match &*m.topic {
-            // The node may deliver a command twice (writer swap): a repeat is not a new one.
+            // One writer: each command arrives once (a repeat would be the same sample).
             "/wheel_reconfig" => {
                 let r = m.decode::<WheelReconfig>().unwrap();
-                if reconfigs.last() != Some(&r) {
-                    reconfigs.push(r);
-                }
+                assert_ne!(reconfigs.last(), Some(&r), "a command recorded twice");
+                reconfigs.push(r);
             }
             "/terrain_class" => {
                 let t = m.decode::<TerrainClass>().unwrap();

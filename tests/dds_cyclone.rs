@@ -233,39 +233,53 @@ fn cyclone_peer_drives_the_node_and_gets_table_values() {
     assert!(status.success(), "{status:?}\n{}", node.log());
 }
 
+/// One writer from the node's start: a live reader matches it before the first command and
+/// gets each command once; a late joiner gets exactly the last.
 #[test]
-fn late_joining_reader_gets_only_the_last_command() {
-    late_joiner(1, "0.2", true);
+fn live_reader_gets_each_command_once_and_a_late_joiner_only_the_last() {
+    let out = late_joiner(1, true);
+    assert_eq!(
+        out["matched_before_first"], 1,
+        "the wheel_reconfig writer must exist before the first command: {out}"
+    );
+    let live = out["live"].as_array().unwrap();
+    let keys: Vec<&str> = live
+        .iter()
+        .map(|r| r["terrain_key"].as_str().unwrap())
+        .collect();
+    // Three commands, each received once (a repeat would carry the same header stamp).
+    assert_eq!(
+        keys,
+        ["dry_sand/flat", "dry_sand/slope:10", "dry_sand/slope:20"],
+        "{out}"
+    );
+    let stamps: std::collections::BTreeSet<String> =
+        live.iter().map(|r| r["stamp"].to_string()).collect();
+    assert_eq!(stamps.len(), live.len(), "a command arrived twice: {out}");
 }
 
-#[test]
-fn late_joining_reader_gets_only_the_last_command_with_a_writer_per_command() {
-    late_joiner(4, "0.0", true);
-}
-
-/// SPEC §9's trap: with no reader while commands go out, RustDDS keeps them all.
+/// With nobody listening while the commands go out, a late joiner still gets only the last
+/// (RustDDS trims nothing without a matched reader; the node's anchor reader is one).
 #[test]
 fn late_joining_reader_gets_only_the_last_command_when_nobody_listened() {
-    late_joiner(3, "0.2", false);
+    late_joiner(3, false);
 }
 
-/// Three commands, then a new Cyclone participant with a transient-local reader.
-/// `LATCH_SINGLE_SAMPLE=false` in the environment turns the node's fix off (to see the trap).
-fn late_joiner(offset: u16, swap: &str, live: bool) {
+/// Three commands, then (7 s later, past RustDDS's 6 s cache clean) a new Cyclone
+/// participant with a depth-10 transient-local reader: it must get exactly the last.
+fn late_joiner(offset: u16, live: bool) -> Value {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
     let d = domain(offset);
-    let latch = std::env::var("LATCH_SINGLE_SAMPLE").unwrap_or_else(|_| "true".into());
     let node = start_node(
         dir.path(),
         d,
         &[
             "-p",
-            &format!("latch_swap_delay_s:={swap}"),
-            "-p",
             "diagnostics_period_s:=0.2",
+            // No re-sends to the peer's (never moving) wheels during the wait.
             "-p",
-            &format!("latch_single_sample:={latch}"),
+            "retry_s:=1000.0",
         ],
     );
     let live_env = if live { "1" } else { "0" };
@@ -291,6 +305,7 @@ fn late_joiner(offset: u16, swap: &str, live: bool) {
         .map(|k| k.as_str().unwrap())
         .collect();
     assert_eq!(late, ["dry_sand/slope:20"], "late joiner: {out}");
+    out
 }
 
 #[test]
@@ -338,31 +353,18 @@ fn bad_input_is_rejected_counted_and_good_input_still_works() {
 #[ignore]
 fn latency_terrain_to_reconfig() {
     require_cyclonedds();
-    for (latch, swap) in [("true", "0.2"), ("true", "0.0"), ("false", "0.0")] {
-        let dir = tempfile::tempdir().unwrap();
-        let d = domain(7);
-        let _node = start_node(
-            dir.path(),
-            d,
-            &[
-                "-p",
-                "dwell_time_s:=0.0",
-                "-p",
-                &format!("latch_single_sample:={latch}"),
-                "-p",
-                &format!("latch_swap_delay_s:={swap}"),
-            ],
-        );
-        let out = run_peer(
-            "latency",
-            d,
-            "",
-            &[("LATENCY_SAMPLES", "300")],
-            Duration::from_secs(120),
-            |_| {},
-        );
-        println!("latch_single_sample={latch} latch_swap_delay_s={swap}: {out}");
-    }
+    let dir = tempfile::tempdir().unwrap();
+    let d = domain(7);
+    let _node = start_node(dir.path(), d, &["-p", "dwell_time_s:=0.0"]);
+    let out = run_peer(
+        "latency",
+        d,
+        "",
+        &[("LATENCY_SAMPLES", "300")],
+        Duration::from_secs(120),
+        |_| {},
+    );
+    println!("terrain_class -> wheel_reconfig: {out}");
 }
 
 fn rss_kb(pid: u32) -> u64 {
@@ -374,20 +376,14 @@ fn rss_kb(pid: u32) -> u64 {
         .unwrap_or(0)
 }
 
-/// Node resident memory under 100 Hz input (LOAD_SECONDS, default 180; `--ignored`;
-/// `LATCH_SINGLE_SAMPLE=false` to compare without the writer swaps).
+/// Node resident memory under 100 Hz input (LOAD_SECONDS, default 180; `--ignored`).
 #[test]
 #[ignore]
 fn memory_under_100_hz_input() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
     let d = domain(7);
-    let latch = std::env::var("LATCH_SINGLE_SAMPLE").unwrap_or_else(|_| "true".into());
-    let node = start_node(
-        dir.path(),
-        d,
-        &["-p", &format!("latch_single_sample:={latch}")],
-    );
+    let node = start_node(dir.path(), d, &[]);
     let secs = std::env::var("LOAD_SECONDS").unwrap_or_else(|_| "180".into());
     let pid = node.0.id();
     let start = std::sync::Arc::new(std::sync::Mutex::new(0u64));

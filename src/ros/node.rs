@@ -3,14 +3,12 @@
 //! `pwm_setpoint` and `/diagnostics`, runs on-demand simulations off the executor
 //! (`spawn_blocking`) within their time budget, and publishes zero PWM on SIGINT/SIGTERM.
 
-use std::pin::pin;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use anyhow::{anyhow, Context as _};
-use futures::StreamExt;
-use ros2_client::{Context, Publisher};
+use ros2_client::{Context, Node, Publisher};
 use tokio::sync::mpsc;
 
 use super::params::NodeConfig;
@@ -56,92 +54,47 @@ fn simulator_for(table: &Table) -> Option<Arc<dyn CandidateSimulator + Send>> {
     }
 }
 
-/// `wheel_reconfig` publisher. RustDDS keeps a transient-local writer's whole history until
-/// readers acknowledge it, so a late joiner would get every past command (SPEC §9). With
-/// `single_sample`, the writer is replaced by a fresh one holding only the newest command:
-/// either before each publish (`swap_delay` zero: no duplicates, but live readers wait for
-/// the new writer's discovery), or `swap_delay` after a publish on the current writer (fast
-/// path; live readers then get the newest command once more from the new writer).
+/// `wheel_reconfig`: one latched (reliable, transient-local, keep-last 1) writer for the
+/// node's life, made at start so that ROS tools and subscribers see it before the first
+/// command.
 ///
-/// The writers are made on the RustDDS participant directly: ros2-client's `Node` never
-/// forgets a writer it made, so swapping its publishers would grow the node's graph
-/// information without bound. (`ros2 topic info` still sees them through DDS discovery;
-/// `ros2 node info` does not list `wheel_reconfig` under this node.)
-struct LatchedPublisher {
-    topic: rustdds::Topic,
-    dds: rustdds::Publisher,
-    writer: Option<rustdds::no_key::DataWriterCdr<WheelReconfig>>,
-    single_sample: bool,
-    swap_delay: Duration,
-    last: Option<WheelReconfig>,
-    swap_at: Option<Instant>,
+/// RustDDS keeps a transient-local writer's samples until its periodic (6 s) cache clean,
+/// which trims to the history depth only what every matched reader has acknowledged; with
+/// no reader matched it trims nothing (docs/latched_topic.md). The node therefore keeps its
+/// own reader on the topic (the anchor): it acknowledges every command at once, so the
+/// writer is never without a reader and its history is back to the last command by the
+/// next cache clean whatever the remote readers do. Remote readers match only this writer,
+/// so a live one gets each command once.
+struct Latched {
+    writer: Publisher<WheelReconfig>,
+    anchor: rustdds::no_key::DataReaderCdr<WheelReconfig>,
 }
 
-impl LatchedPublisher {
-    fn new(
-        context: &Context,
-        topic: rustdds::Topic,
-        single_sample: bool,
-        swap_delay: Duration,
-    ) -> anyhow::Result<LatchedPublisher> {
-        let dds = context
-            .domain_participant()
-            .create_publisher(&rustdds::QosPolicies::from(&qos::latched()))
-            .map_err(|e| anyhow!("wheel_reconfig DDS publisher: {e:?}"))?;
-        Ok(LatchedPublisher {
-            topic,
-            dds,
-            writer: None,
-            single_sample,
-            swap_delay,
-            last: None,
-            swap_at: None,
-        })
-    }
-
-    fn fresh(&self) -> anyhow::Result<rustdds::no_key::DataWriterCdr<WheelReconfig>> {
-        self.dds
-            .create_datawriter_no_key_cdr::<WheelReconfig>(
-                &self.topic,
-                Some(rustdds::QosPolicies::from(&qos::latched())),
-            )
-            .map_err(|e| anyhow!("wheel_reconfig writer: {e:?}"))
-    }
-
-    fn publish(&mut self, msg: WheelReconfig) -> anyhow::Result<()> {
-        if self.single_sample && self.swap_delay.is_zero() {
-            let w = self.fresh()?;
-            self.writer = None;
-            self.writer = Some(w);
-        } else if self.writer.is_none() {
-            self.writer = Some(self.fresh()?);
-        }
-        if self.single_sample && !self.swap_delay.is_zero() {
-            self.last = Some(msg.clone());
-            self.swap_at = Some(Instant::now() + self.swap_delay);
-        }
-        match &self.writer {
-            Some(w) => w
-                .write(msg, None)
-                .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}")),
-            None => Ok(()),
-        }
-    }
-
-    /// Swaps to a fresh writer holding only the newest command, when due.
-    fn maintain(&mut self) -> anyhow::Result<()> {
-        if self.swap_at.is_none_or(|t| Instant::now() < t) {
-            return Ok(());
-        }
-        self.swap_at = None;
-        let Some(last) = self.last.take() else {
-            return Ok(());
-        };
-        let w = self.fresh()?;
-        w.write(last, None)
+impl Latched {
+    fn new(context: &Context, node: &mut Node, topic: &rustdds::Topic) -> anyhow::Result<Self> {
+        let writer = node
+            .create_publisher::<WheelReconfig>(topic, Some(qos::latched()))
             .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}"))?;
-        self.writer = Some(w);
-        Ok(())
+        let dds_qos = rustdds::QosPolicies::from(&qos::latched());
+        let anchor = context
+            .domain_participant()
+            .create_subscriber(&dds_qos)
+            .and_then(|s| {
+                s.create_datareader_no_key_cdr::<WheelReconfig>(topic, Some(dds_qos))
+            })
+            .map_err(|e| anyhow!("wheel_reconfig anchor reader: {e:?}"))?;
+        Ok(Latched { writer, anchor })
+    }
+
+    fn publish(&self, msg: WheelReconfig) -> anyhow::Result<()> {
+        self.writer
+            .publish(msg)
+            .map_err(|e| anyhow!("publishing wheel_reconfig: {e:?}"))
+    }
+
+    /// Empties the anchor's cache (its samples are only acknowledged, never used).
+    fn drain(&mut self) {
+        while let Ok(Some(_)) = self.anchor.take_next_sample() {}
     }
 }
 
@@ -186,18 +139,7 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
     let diag_pub = node
         .create_publisher::<DiagnosticArray>(&diag_topic, Some(diag_qos))
         .map_err(|e| anyhow!("publishing {}: {e:?}", t.diagnostics))?;
-    let mut reconfig_pub = LatchedPublisher::new(
-        &context,
-        reconfig_topic,
-        cfg.latch_single_sample,
-        Duration::from_secs_f64(cfg.latch_swap_delay_s),
-    )?;
-    let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
-    let spin_task = tokio::spawn(async move {
-        if let Err(e) = spinner.spin().await {
-            tracing::warn!("spinner stopped: {e:?}");
-        }
-    });
+    let mut reconfig_pub = Latched::new(&context, &mut node, &reconfig_topic)?;
 
     let mut ctl = Controller::new(cfg.controller.clone(), Arc::clone(&table), now_ns())?;
     let simulator = simulator_for(&table);
@@ -217,8 +159,6 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         table.model
     );
 
-    let mut terrain_stream = pin!(terrain_sub.async_stream());
-    let mut wheel_stream = pin!(wheel_sub.async_stream());
     let mut pwm_tick = tokio::time::interval(Duration::from_secs_f64(1.0 / cfg.pwm_rate_hz));
     pwm_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let mut diag_tick = tokio::time::interval(Duration::from_secs_f64(cfg.diagnostics_period_s));
@@ -228,36 +168,31 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         // Set when an input arrives: decision latency = controller step + publishing.
         let mut arrived: Option<Instant> = None;
         let step: Step = tokio::select! {
-            r = terrain_stream.next() => match r {
-                Some(Ok((msg, _info))) => {
+            r = dds::next(&terrain_sub) => match r {
+                Ok((msg, _info)) => {
                     arrived = Some(Instant::now());
                     ctl.on_terrain(now_ns(), &msg)
                 }
-                Some(Err(e)) => {
+                Err(e) => {
                     shell.terrain_malformed += 1;
                     shell.last_rejection = format!("{}: undecodable message: {e}", t.terrain_class);
                     Step::default()
                 }
-                None => break,
             },
-            r = wheel_stream.next() => match r {
-                Some(Ok((msg, _info))) => {
+            r = dds::next(&wheel_sub) => match r {
+                Ok((msg, _info)) => {
                     arrived = Some(Instant::now());
                     ctl.on_wheel_state(now_ns(), &msg)
                 }
-                Some(Err(e)) => {
+                Err(e) => {
                     shell.wheel_state_malformed += 1;
                     shell.last_rejection = format!("{}: undecodable message: {e}", t.wheel_state);
                     Step::default()
                 }
-                None => break,
             },
             Some((key, outcome)) = sim_rx.recv() => ctl.on_simulated(now_ns(), &key, outcome),
             _ = pwm_tick.tick() => {
-                if let Err(e) = reconfig_pub.maintain() {
-                    shell.publish_errors += 1;
-                    tracing::warn!("{}: {e:#}", t.wheel_reconfig);
-                }
+                reconfig_pub.drain();
                 ctl.tick(now_ns())
             }
             _ = diag_tick.tick() => {
@@ -273,7 +208,7 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         };
         let decided = step.reconfig.is_some();
         handle(
-            &mut reconfig_pub,
+            &reconfig_pub,
             &pwm_pub,
             step,
             &mut shell,
@@ -295,15 +230,13 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         tracing::warn!("publishing zero PWM on {}: {e:?}", t.pwm_setpoint);
     }
     tokio::time::sleep(Duration::from_millis(300)).await;
-    node.stop_spinner();
-    spin_task.abort();
     tracing::info!("{fqn}: stopped with zero PWM");
     Ok(())
 }
 
 #[allow(clippy::too_many_arguments)]
 fn handle(
-    reconfig_pub: &mut LatchedPublisher,
+    reconfig_pub: &Latched,
     pwm_pub: &Publisher<PwmSetpoint>,
     step: Step,
     shell: &mut ShellStats,

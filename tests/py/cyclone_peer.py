@@ -217,7 +217,7 @@ class Peer:
 
 
 def reconfig_dict(s):
-    return {"terrain_key": s.terrain_key, "source": int(s.source), "radius_m": list(s.radius_m),
+    return {"stamp": [s.header.stamp.sec, s.header.stamp.nanosec], "terrain_key": s.terrain_key, "source": int(s.source), "radius_m": list(s.radius_m),
             "width_m": list(s.width_m), "name": list(s.name), "expected_slip": s.expected_slip,
             "expected_power_w": s.expected_power_w, "expected_egp_pa": s.expected_egp_pa,
             "reason": s.reason}
@@ -247,9 +247,23 @@ def interop(p):
 
 
 def latejoin(p, domain):
+    """Three commands with or without a live reader, then a new participant's reader.
+
+    The live reader must see the node's writer before any input (the writer exists from the
+    node's start) and get each command once; the late reader, joining LATE_WAIT seconds
+    after the last command, exactly the last one."""
+    matched_first = None
+    if p.reconfig_r is not None:
+        end = time.time() + 20.0
+        while time.time() < end and not p.reconfig_r.get_matched_publications():
+            time.sleep(0.02)
+        matched_first = len(p.reconfig_r.get_matched_publications())
     ok = [p.drive_until("dry_sand/flat"), p.drive_until("dry_sand/slope:10", slope=10.0),
           p.drive_until("dry_sand/slope:20", slope=20.0)]
-    time.sleep(1.0)
+    end = time.time() + float(os.environ.get("LATE_WAIT", "7.0"))
+    while time.time() < end:
+        p.poll()
+        time.sleep(0.05)
     late_dp = DomainParticipant(domain)
     # Depth 10 on the reader, so that whatever the writer sends is seen (a depth-1 reader
     # would hide extra samples by keeping only the newest).
@@ -262,8 +276,9 @@ def latejoin(p, domain):
         for s in r.take(N=100):
             if isinstance(s, WheelReconfig):
                 late.append(s.terrain_key)
+        p.poll()
         time.sleep(0.02)
-    return {"ok": ok, "live": [x["terrain_key"] for x in p.reconfigs], "late": late}
+    return {"ok": ok, "matched_before_first": matched_first, "live": p.reconfigs, "late": late}
 
 
 def badinput(p, domain):
