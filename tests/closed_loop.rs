@@ -29,21 +29,32 @@ impl Drop for Proc {
 }
 
 fn spawn(args: &[String], domain: u16, log: &Path, stdout: Option<&Path>) -> Proc {
+    spawn_logging(args, domain, log, stdout, Some("info,rustdds=off"))
+}
+
+/// `rust_log`: the `RUST_LOG` value, or `None` to run with the default logging.
+fn spawn_logging(
+    args: &[String],
+    domain: u16,
+    log: &Path,
+    stdout: Option<&Path>,
+    rust_log: Option<&str>,
+) -> Proc {
     let out = match stdout {
         Some(p) => Stdio::from(std::fs::File::create(p).unwrap()),
         None => Stdio::null(),
     };
-    Proc(
-        Command::new(BIN)
-            .args(args)
-            .current_dir(ROOT)
-            .env("ROS_DOMAIN_ID", domain.to_string())
-            .env("RUST_LOG", "info,rustdds=off")
-            .stdout(out)
-            .stderr(std::fs::File::create(log).unwrap())
-            .spawn()
-            .unwrap(),
-    )
+    let mut cmd = Command::new(BIN);
+    cmd.args(args)
+        .current_dir(ROOT)
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .env_remove("RUST_LOG")
+        .stdout(out)
+        .stderr(std::fs::File::create(log).unwrap());
+    if let Some(v) = rust_log {
+        cmd.env("RUST_LOG", v);
+    }
+    Proc(cmd.spawn().unwrap())
 }
 
 fn signal(p: &Proc, sig: &str) {
@@ -420,4 +431,69 @@ fn injected_actuator_fault_makes_the_node_hold_and_say_so() {
         log.contains("source 3 (actuator FAULT"),
         "no HOLD on the fault:\n{log}"
     );
+}
+
+/// Default logging (no RUST_LOG): node + plant for 10 s of a course with terrain changes
+/// write a few dozen lines each, and the node's decisions are among them.
+#[test]
+fn a_normal_run_logs_a_few_dozen_lines_with_the_decisions() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = domain(5);
+    let table = Path::new(ROOT).join("config/lookup_table.yaml");
+    let node_log = dir.path().join("node.log");
+    let mut node = spawn_logging(
+        &[
+            s(&["node", "--ros-args", "-p"]),
+            vec![format!("table_file:={}", table.display())],
+            s(&["-p", "dwell_time_s:=0.5"]),
+        ]
+        .concat(),
+        d,
+        &node_log,
+        None,
+        None,
+    );
+    let plant_log = dir.path().join("plant.log");
+    let mut plant = spawn_logging(
+        &s(&[
+            "plant",
+            "--course",
+            "config/courses/soil_and_slope_change.yaml",
+            "--rate",
+            "10",
+            "--duration",
+            "100",
+            "--clock",
+            "--status-period",
+            "5",
+        ]),
+        d,
+        &plant_log,
+        None,
+        None,
+    );
+    let st = wait_exit(&mut plant, Duration::from_secs(60));
+    signal(&node, "-INT");
+    assert!(wait_exit(&mut node, Duration::from_secs(20)).success());
+    let node_text = std::fs::read_to_string(&node_log).unwrap();
+    let plant_text = std::fs::read_to_string(&plant_log).unwrap();
+    assert!(st.success(), "{plant_text}");
+    let (n, p) = (node_text.lines().count(), plant_text.lines().count());
+    println!("lines: node {n}, plant {p}");
+    assert!(n <= 40, "node wrote {n} lines:\n{node_text}");
+    assert!(p <= 40, "plant wrote {p} lines:\n{plant_text}");
+    let decisions = node_text
+        .lines()
+        .filter(|l| l.contains("wheel_reconfig r = "))
+        .count();
+    assert!(
+        decisions >= 2,
+        "no decisions in the node's log:\n{node_text}"
+    );
+    for text in [&node_text, &plant_text] {
+        assert!(
+            !text.contains("rustdds"),
+            "RustDDS lines by default:\n{text}"
+        );
+    }
 }

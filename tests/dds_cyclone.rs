@@ -308,6 +308,41 @@ fn late_joiner(offset: u16, live: bool) -> Value {
     out
 }
 
+/// The node's log lines on /rosout as rcl_interfaces/msg/Log (read by a Cyclone reader with
+/// rcl's QoS, joining after the start-up line); `--disable-stdout-logs` leaves stderr empty,
+/// `--disable-rosout-logs` leaves no /rosout writer.
+#[test]
+fn log_lines_go_to_rosout_and_the_switches_turn_each_output_off() {
+    require_cyclonedds();
+    let dir = tempfile::tempdir().unwrap();
+    let d = domain(4);
+    let node = start_node(dir.path(), d, &["--disable-stdout-logs"]);
+    let out = run_peer("rosout", d, "", &[], Duration::from_secs(60), |_| {});
+    assert!(out["ok"].as_bool().unwrap(), "{out}");
+    assert_eq!(out["writers"], 1, "{out}");
+    let logs = out["logs"].as_array().unwrap();
+    let line = |needle: &str| {
+        logs.iter()
+            .find(|l| l["msg"].as_str().unwrap().contains(needle))
+            .unwrap_or_else(|| panic!("no /rosout line with '{needle}': {out}"))
+    };
+    let start = line("on domain");
+    assert_eq!(start["name"], "wheel_reconfig");
+    assert_eq!(start["level"], 20, "INFO");
+    let decision = line("wheel_reconfig r = 0.130 m source 0");
+    assert_eq!(decision["function"], "wheel_reconfig::ros::node");
+    drop(node);
+    let log = std::fs::read_to_string(dir.path().join("node.log")).unwrap();
+    assert!(log.is_empty(), "--disable-stdout-logs: {log}");
+
+    let dir = tempfile::tempdir().unwrap();
+    let _node = start_node(dir.path(), d, &["--disable-rosout-logs"]);
+    let out = run_peer("rosout", d, "", &[], Duration::from_secs(60), |_| {});
+    assert!(out["ok"].as_bool().unwrap(), "{out}");
+    assert_eq!(out["writers"], 0, "{out}");
+    assert_eq!(out["logs"], serde_json::json!([]), "{out}");
+}
+
 #[test]
 fn bad_input_is_rejected_counted_and_good_input_still_works() {
     require_cyclonedds();

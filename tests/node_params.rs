@@ -124,6 +124,6 @@ fn bad_values_and_domain_ids_are_errors() {
     assert!(e.contains("ROS_DOMAIN_ID"), "{e}");
     let e = fails(&["--ros-args", "-r", "__ns:=/bad//ns"], None);
     assert!(e.contains("namespace"), "{e}");
-    let e = fails(&["--ros-args", "--log-level", "debug"], None);
+    let e = fails(&["--ros-args", "--log-level"], None);
     assert!(e.contains("--log-level"), "{e}");
 }

@@ -95,6 +95,11 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         }
         return Ok(());
     }
-    super::output::init_logging();
+    super::output::init_logging(
+        &ros.log_levels,
+        &cfg.node_name,
+        !ros.disable_stdout,
+        !ros.disable_rosout,
+    )?;
     crate::ros::node::run(cfg)
 }

@@ -42,7 +42,12 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         args.duration,
     )?;
     cfg.best_effort = args.best_effort;
-    super::output::init_logging();
+    super::output::init_logging(
+        &ros.log_levels,
+        &cfg.node_name,
+        !ros.disable_stdout,
+        !ros.disable_rosout,
+    )?;
     let report = record::run(cfg)?;
     if args.json {
         let messages: serde_json::Map<String, serde_json::Value> = report

@@ -14,3 +14,4 @@ pub mod params;
 pub mod plant_node;
 pub mod qos;
 pub mod record;
+pub mod rosout;

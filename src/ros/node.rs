@@ -79,9 +79,7 @@ impl Latched {
         let anchor = context
             .domain_participant()
             .create_subscriber(&dds_qos)
-            .and_then(|s| {
-                s.create_datareader_no_key_cdr::<WheelReconfig>(topic, Some(dds_qos))
-            })
+            .and_then(|s| s.create_datareader_no_key_cdr::<WheelReconfig>(topic, Some(dds_qos)))
             .map_err(|e| anyhow!("wheel_reconfig anchor reader: {e:?}"))?;
         Ok(Latched { writer, anchor })
     }
@@ -140,16 +138,17 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         .create_publisher::<DiagnosticArray>(&diag_topic, Some(diag_qos))
         .map_err(|e| anyhow!("publishing {}: {e:?}", t.diagnostics))?;
     let mut reconfig_pub = Latched::new(&context, &mut node, &reconfig_topic)?;
-
-    let mut ctl = Controller::new(cfg.controller.clone(), Arc::clone(&table), now_ns())?;
-    let simulator = simulator_for(&table);
-    let (sim_tx, mut sim_rx) = mpsc::channel::<(OnDemandKey, SimOutcome)>(4);
-    let mut shell = ShellStats::default();
     let fqn = if cfg.namespace == "/" {
         format!("/{}", cfg.node_name)
     } else {
         format!("{}/{}", cfg.namespace, cfg.node_name)
     };
+    super::rosout::start(&mut node, &fqn)?;
+
+    let mut ctl = Controller::new(cfg.controller.clone(), Arc::clone(&table), now_ns())?;
+    let simulator = simulator_for(&table);
+    let (sim_tx, mut sim_rx) = mpsc::channel::<(OnDemandKey, SimOutcome)>(4);
+    let mut shell = ShellStats::default();
     tracing::info!(
         "{fqn} on domain {}: {} → {} ({} cells, model {})",
         cfg.domain_id,
@@ -231,6 +230,9 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
     }
     tokio::time::sleep(Duration::from_millis(300)).await;
     tracing::info!("{fqn}: stopped with zero PWM");
+    // Let the last lines reach /rosout's reliable readers.
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    super::rosout::stop();
     Ok(())
 }
 

@@ -157,6 +157,12 @@ pub struct RosArgs {
     /// `-r from:=to` (node-prefixed `node:from:=to` kept with its prefix).
     pub remaps: Vec<(String, String)>,
     pub params_files: Vec<PathBuf>,
+    /// `--log-level LEVEL` (`None`) or `--log-level NAME:=LEVEL`, in order.
+    pub log_levels: Vec<(Option<String>, String)>,
+    /// `--disable-rosout-logs`.
+    pub disable_rosout: bool,
+    /// `--disable-stdout-logs`.
+    pub disable_stdout: bool,
 }
 
 fn arg_error(msg: String) -> Error {
@@ -192,6 +198,17 @@ pub fn parse_ros_args(tokens: &[String]) -> Result<RosArgs> {
                 out.remaps.push(split_assign(&v, tok)?);
             }
             "--params-file" => out.params_files.push(PathBuf::from(value(tok)?)),
+            "--log-level" => {
+                let v = value(tok)?;
+                out.log_levels.push(match v.split_once(":=") {
+                    Some((n, l)) => (Some(n.to_string()), l.to_string()),
+                    None => (None, v),
+                });
+            }
+            "--disable-rosout-logs" => out.disable_rosout = true,
+            "--enable-rosout-logs" => out.disable_rosout = false,
+            "--disable-stdout-logs" => out.disable_stdout = true,
+            "--enable-stdout-logs" => out.disable_stdout = false,
             other => {
                 return Err(arg_error(format!(
                     "unsupported ROS argument '{other}' (supported: -p/--param name:=value, \

@@ -8,11 +8,9 @@
 //! simulated time.
 
 use std::path::{Path, PathBuf};
-use std::pin::pin;
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use anyhow::{anyhow, Context as _};
-use futures::StreamExt;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use ros2_client::Publisher;
@@ -616,6 +614,10 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     let mut sigterm = signal(SignalKind::terminate()).context("SIGTERM handler")?;
     // The participant lives as long as this scope.
     let (_context, mut node) = dds::participant(cfg.domain_id, &cfg.namespace, &cfg.node_name)?;
+    super::rosout::start(
+        &mut node,
+        &params::resolve(&cfg.namespace, &cfg.node_name, &cfg.node_name),
+    )?;
     let t = &cfg.topics;
     let reliable = qos::ros_default(10);
     let state_topic = dds::topic::<WheelState>(&node, &t.wheel_state, &reliable)?;
@@ -644,12 +646,6 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     let pwm_sub = node
         .create_subscription::<PwmSetpoint>(&pwm_topic, Some(pwm_qos))
         .map_err(|e| anyhow!("subscribing {}: {e:?}", t.pwm_setpoint))?;
-    let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
-    let spin_task = tokio::spawn(async move {
-        if let Err(e) = spinner.spin().await {
-            tracing::warn!("spinner stopped: {e:?}");
-        }
-    });
     tracing::info!(
         "plant on domain {}: course {} at {}x real time; {} → {}, {}",
         cfg.domain_id,
@@ -659,8 +655,6 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
         t.wheel_state,
         t.terrain_class
     );
-    let mut reconfig_stream = pin!(reconfig_sub.async_stream());
-    let mut pwm_stream = pin!(pwm_sub.async_stream());
     let mut tick = tokio::time::interval(Duration::from_millis(10));
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let state_every = 1.0 / cfg.wheel_state_rate_hz;
@@ -673,21 +667,19 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     let stopped_by: String;
     loop {
         tokio::select! {
-            r = reconfig_stream.next() => match r {
-                Some(Ok((m, _))) => hil.on_reconfig(&m),
-                Some(Err(e)) => {
+            r = dds::next(&reconfig_sub) => match r {
+                Ok((m, _)) => hil.on_reconfig(&m),
+                Err(e) => {
                     hil.counters.malformed += 1;
                     hil.reject(format!("{}: undecodable message: {e}", t.wheel_reconfig));
                 }
-                None => { stopped_by = "subscription closed".into(); break; }
             },
-            r = pwm_stream.next() => match r {
-                Some(Ok((m, _))) => hil.on_pwm(&m),
-                Some(Err(e)) => {
+            r = dds::next(&pwm_sub) => match r {
+                Ok((m, _)) => hil.on_pwm(&m),
+                Err(e) => {
                     hil.counters.malformed += 1;
                     hil.reject(format!("{}: undecodable message: {e}", t.pwm_setpoint));
                 }
-                None => { stopped_by = "subscription closed".into(); break; }
             },
             _ = tick.tick() => {
                 // Simulated time due now; at most 1 s of simulation per tick (then it lags).
@@ -728,8 +720,6 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
                 }
                 if let Some(e) = failed {
                     eprintln!("{}", hil.status_line());
-                    node.stop_spinner();
-                    spin_task.abort();
                     return Err(anyhow!("plant stopped: {e}"));
                 }
                 if last_status.elapsed().as_secs_f64() >= cfg.status_period_s {
@@ -748,7 +738,6 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     eprintln!("{}", hil.status_line());
     // Let reliable delivery of the last samples finish.
     tokio::time::sleep(Duration::from_millis(200)).await;
-    node.stop_spinner();
-    spin_task.abort();
+    super::rosout::stop();
     Ok(hil.report(started.elapsed().as_secs_f64(), &stopped_by))
 }

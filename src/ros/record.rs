@@ -6,7 +6,6 @@ use std::path::PathBuf;
 use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 use anyhow::{anyhow, Context as _};
-use futures::StreamExt;
 use ros2_client::{Name, Node};
 use serde::Serialize;
 use tokio::sync::mpsc;
@@ -205,8 +204,8 @@ fn subscribe<M: RosMessage + 'static>(
     let name = name.to_string();
     // ros2-client's streams are not Send: each runs on the recorder's LocalSet.
     tokio::task::spawn_local(async move {
-        let mut stream = std::pin::pin!(sub.async_stream());
-        while let Some(r) = stream.next().await {
+        loop {
+            let r = dds::next(&sub).await;
             let at = now_ns();
             let payload = match r {
                 Ok((m, _)) => encode_payload(&m).map_err(|e| format!("{name}: {e}")),
@@ -235,6 +234,10 @@ async fn serve(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
         .with_context(|| format!("creating bag {}", cfg.out.display()))?;
     // The participant lives as long as this scope.
     let (_context, mut node) = dds::participant(cfg.domain_id, &cfg.namespace, &cfg.node_name)?;
+    super::rosout::start(
+        &mut node,
+        &crate::ros::params::resolve(&cfg.namespace, &cfg.node_name, &cfg.node_name),
+    )?;
     let (tx, mut rx) = mpsc::channel::<Received>(4096);
     let mut ids = Vec::new();
     for (i, (name, kind)) in cfg.topics.iter().enumerate() {
@@ -279,12 +282,6 @@ async fn serve(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
         ids.push(id);
     }
     drop(tx);
-    let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
-    let spin_task = tokio::spawn(async move {
-        if let Err(e) = spinner.spin().await {
-            tracing::warn!("spinner stopped: {e:?}");
-        }
-    });
     let topics: Vec<&str> = cfg.topics.iter().map(|t| t.0.as_str()).collect();
     tracing::info!(
         "recording {} on domain {} into {}",
@@ -319,8 +316,8 @@ async fn serve(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
             _ = sigterm.recv() => break "SIGTERM",
         }
     };
-    node.stop_spinner();
-    spin_task.abort();
+    super::rosout::stop();
+    drop(node);
     let out = writer
         .finish()
         .with_context(|| format!("finishing {}", cfg.out.display()))?;

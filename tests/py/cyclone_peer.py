@@ -132,6 +132,18 @@ class DiagnosticArray(IdlStruct, typename="diagnostic_msgs::msg::dds_::Diagnosti
 
 @dataclass
 @annotate.final
+class Log(IdlStruct, typename="rcl_interfaces::msg::dds_::Log_"):
+    stamp: Time = field(default_factory=Time)
+    level: uint8 = 0
+    name: str = ""
+    msg: str = ""
+    file: str = ""
+    function: str = ""
+    line: uint32 = 0
+
+
+@dataclass
+@annotate.final
 class Garbage(IdlStruct, typename="wheel_reconfig_msgs::msg::dds_::TerrainClass_"):
     """Same type name as TerrainClass, different layout: its bytes are malformed CDR."""
     junk: uint32 = 0xFFFFFFF0
@@ -403,6 +415,28 @@ def ondemand(p):
     return {"reconfigs": p.reconfigs, "diagnostics": p.diags[-1] if p.diags else {}}
 
 
+def rosout(p):
+    """Reads /rosout as rcl's subscribers do (reliable, transient-local, depth 1000) while
+    driving one decision; reports the lines and how many /rosout writers matched."""
+    qos = Qos(Policy.Reliability.Reliable(duration(seconds=1)), Policy.Durability.TransientLocal,
+              Policy.History.KeepLast(1000), XCDR1)
+    r = DataReader(p.dp, Topic(p.dp, "rt/rosout", Log), qos=qos)
+    logs = []
+
+    def take():
+        for s in r.take(N=100):
+            if isinstance(s, Log):
+                logs.append({"level": int(s.level), "name": s.name, "msg": s.msg,
+                             "function": s.function})
+    ok = p.drive_until("dry_sand/flat")
+    end = time.time() + 3.0
+    while time.time() < end and not any("wheel_reconfig r = " in x["msg"] for x in logs):
+        take()
+        time.sleep(0.05)
+    take()
+    return {"ok": ok, "logs": logs, "writers": len(r.get_matched_publications())}
+
+
 def main():
     mode, domain = sys.argv[1], int(sys.argv[2])
     ns = sys.argv[3] if len(sys.argv) > 3 else ""
@@ -415,6 +449,8 @@ def main():
         out = badinput(p, domain)
     elif mode == "latency":
         out = latency(p, int(os.environ.get("LATENCY_SAMPLES", "200")))
+    elif mode == "rosout":
+        out = rosout(p)
     elif mode == "ondemand":
         out = ondemand(p)
     elif mode == "load":
