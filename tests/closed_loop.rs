@@ -1,6 +1,6 @@
 //! Closed loop over loopback DDS: `wheel-reconfig node` + `wheel-reconfig plant` (10× real
-//! time, label flicker on) + `wheel-reconfig record`, each its own process on a unique
-//! ROS_DOMAIN_ID. The course changes soil, then slope; the expected radii are read straight
+//! time, label flicker on) + `wheel-reconfig record`, each its own process on a ROS_DOMAIN_ID
+//! no concurrent run uses (tests/common/domain.rs). The course changes soil, then slope; the expected radii are read straight
 //! from the shipped table file's cells (serde_yaml), not through the table code.
 
 use std::path::{Path, PathBuf};
@@ -14,10 +14,9 @@ use wheel_reconfig::msgs::{TerrainClass, WheelReconfig, WheelState};
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const BIN: &str = env!("CARGO_BIN_EXE_wheel-reconfig");
 
-/// Domains 221–232 (the node's DDS tests use 20–219); offsets 0–5, one per DDS run.
-fn domain(offset: u16) -> u16 {
-    221 + (std::process::id() % 2) as u16 * 6 + offset
-}
+mod common;
+
+use common::domain::domain;
 
 struct Proc(Child);
 
@@ -76,6 +75,24 @@ fn wait_exit(p: &mut Proc, timeout: Duration) -> std::process::ExitStatus {
     panic!("process {} did not exit within {timeout:?}", p.0.id());
 }
 
+/// Waits until the log file has a line containing `needle` (a process's start-up summary
+/// is logged once its DDS endpoints exist).
+fn wait_for_line(log: &Path, needle: &str, timeout: Duration) {
+    let end = Instant::now() + timeout;
+    while Instant::now() < end {
+        let text = std::fs::read_to_string(log).unwrap_or_default();
+        if text.lines().any(|l| l.contains(needle)) {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    panic!(
+        "no line with '{needle}' in {} within {timeout:?}:\n{}",
+        log.display(),
+        std::fs::read_to_string(log).unwrap_or_default()
+    );
+}
+
 /// Winner radius of a cell in the table file (soil, "flat" or slope in degrees).
 fn table_winner(table: &Path, soil: &str, slope_deg: Option<f64>) -> f64 {
     let doc: serde_yaml::Value =
@@ -104,7 +121,8 @@ fn s(v: &[&str]) -> Vec<String> {
 #[test]
 fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(0);
+    let dom = domain();
+    let d = dom.id;
     let table = Path::new(ROOT).join("config/lookup_table.yaml");
     let course = Path::new(ROOT).join("config/courses/soil_and_slope_change.yaml");
     let bag: PathBuf = dir.path().join("closed_loop.mcap");
@@ -131,7 +149,18 @@ fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
         &dir.path().join("node.log"),
         None,
     );
-    std::thread::sleep(Duration::from_secs(2));
+    // Node and recorder have their readers before the plant publishes; the rest is DDS
+    // discovery, which every input (repeated at ≥ 1 Hz) and the latched command tolerate.
+    wait_for_line(
+        &dir.path().join("node.log"),
+        "on domain",
+        Duration::from_secs(20),
+    );
+    wait_for_line(
+        &dir.path().join("record.log"),
+        "recording",
+        Duration::from_secs(20),
+    );
     // 130 s of plant time at 10× real time; terrain at 1 Hz plant time = 10 Hz wall.
     let plant_json = dir.path().join("plant.json");
     let mut plant = spawn(
@@ -297,7 +326,8 @@ fn plant_rejects_out_of_range_flags_naming_them() {
 #[test]
 fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(1);
+    let dom = domain();
+    let d = dom.id;
     let bag = dir.path().join("ns.mcap");
     let mut rec = spawn(
         &s(&[
@@ -313,7 +343,11 @@ fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
         &dir.path().join("record.log"),
         Some(&dir.path().join("record.json")),
     );
-    std::thread::sleep(Duration::from_secs(1));
+    wait_for_line(
+        &dir.path().join("record.log"),
+        "recording",
+        Duration::from_secs(20),
+    );
     let plant_json = dir.path().join("plant.json");
     let mut plant = spawn(
         &s(&[
@@ -331,7 +365,12 @@ fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
         &dir.path().join("plant.log"),
         Some(&plant_json),
     );
-    std::thread::sleep(Duration::from_secs(4));
+    // Three seconds of plant time (status every 0.5 s), then SIGTERM.
+    wait_for_line(
+        &dir.path().join("plant.log"),
+        "plant t=3.",
+        Duration::from_secs(30),
+    );
     signal(&plant, "-TERM");
     let st = wait_exit(&mut plant, Duration::from_secs(20));
     let log = std::fs::read_to_string(dir.path().join("plant.log")).unwrap();
@@ -412,9 +451,10 @@ fn node_plant_report(d: u16, node_args: &[&str], plant_args: &[&str]) -> (Value,
 fn best_effort_pwm_reaches_the_plant_only_with_a_matching_reader() {
     let be = ["-p", "qos.pwm_setpoint:=sensor_data"];
     // SPEC §9: a reliable reader ignores a best-effort writer.
-    let (mismatched, _) = node_plant_report(domain(2), &be, &[]);
+    let dom = domain();
+    let (mismatched, _) = node_plant_report(dom.id, &be, &[]);
     assert_eq!(mismatched["counters"]["pwm_applied"], 0, "{mismatched}");
-    let (matched, _) = node_plant_report(domain(3), &be, &["--pwm-qos", "sensor_data"]);
+    let (matched, _) = node_plant_report(dom.id, &be, &["--pwm-qos", "sensor_data"]);
     assert!(
         matched["counters"]["pwm_applied"].as_u64().unwrap() > 20,
         "{matched}"
@@ -425,7 +465,8 @@ fn best_effort_pwm_reaches_the_plant_only_with_a_matching_reader() {
 #[test]
 fn injected_actuator_fault_makes_the_node_hold_and_say_so() {
     // Fault from 1 s of plant time: the node sees FAULT in wheel_state and publishes HOLD.
-    let (report, log) = node_plant_report(domain(4), &[], &["--fault-at", "1.0"]);
+    let dom = domain();
+    let (report, log) = node_plant_report(dom.id, &[], &["--fault-at", "1.0"]);
     assert_eq!(report["stopped_by"], "duration");
     assert!(
         log.contains("source 3 (actuator FAULT"),
@@ -438,7 +479,8 @@ fn injected_actuator_fault_makes_the_node_hold_and_say_so() {
 #[test]
 fn a_normal_run_logs_a_few_dozen_lines_with_the_decisions() {
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(5);
+    let dom = domain();
+    let d = dom.id;
     let table = Path::new(ROOT).join("config/lookup_table.yaml");
     let node_log = dir.path().join("node.log");
     let mut node = spawn_logging(

@@ -1,7 +1,7 @@
 //! Interop with a real ROS 2 middleware: Eclipse Cyclone DDS (Python `cyclonedds`, loopback
 //! only) publishes terrain and wheel state to the `wheel-reconfig node` binary with ROS 2
 //! topic/type naming and checks what comes back against the table and the motor law.
-//! Each test uses its own ROS_DOMAIN_ID and stops by itself; a missing `cyclonedds` fails.
+//! Each test holds a ROS_DOMAIN_ID no concurrent run uses (tests/common/domain.rs) and stops by itself; a missing `cyclonedds` fails.
 
 mod common;
 
@@ -16,10 +16,6 @@ use wheel_reconfig::physics::contact::rigid_equilibrium;
 use wheel_reconfig::physics::{Soil, Wheel};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
-
-fn domain(offset: u16) -> u16 {
-    20 + (std::process::id() % 25) as u16 * 8 + offset
-}
 
 fn require_cyclonedds() {
     let out = Command::new("python3")
@@ -154,7 +150,8 @@ fn thesis_duty(tau: f64, omega: f64) -> f64 {
 fn cyclone_peer_drives_the_node_and_gets_table_values() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(0);
+    let dom = common::domain::domain();
+    let d = dom.id;
     let mut node = start_node(dir.path(), d, &["-r", "__ns:=/rover"]);
     let mut termed = false;
     let out = run_peer("interop", d, "/rover", &[], Duration::from_secs(60), |l| {
@@ -270,7 +267,8 @@ fn late_joining_reader_gets_only_the_last_command_when_nobody_listened() {
 fn late_joiner(offset: u16, live: bool) -> Value {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(offset);
+    let dom = common::domain::domain();
+    let d = dom.id;
     let node = start_node(
         dir.path(),
         d,
@@ -315,7 +313,8 @@ fn late_joiner(offset: u16, live: bool) -> Value {
 fn log_lines_go_to_rosout_and_the_switches_turn_each_output_off() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(4);
+    let dom = common::domain::domain();
+    let d = dom.id;
     let node = start_node(dir.path(), d, &["--disable-stdout-logs"]);
     let out = run_peer("rosout", d, "", &[], Duration::from_secs(60), |_| {});
     assert!(out["ok"].as_bool().unwrap(), "{out}");
@@ -347,7 +346,8 @@ fn log_lines_go_to_rosout_and_the_switches_turn_each_output_off() {
 fn bad_input_is_rejected_counted_and_good_input_still_works() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(2);
+    let dom = common::domain::domain();
+    let d = dom.id;
     let node = start_node(dir.path(), d, &["-p", "diagnostics_period_s:=0.5"]);
     let out = run_peer("badinput", d, "", &[], Duration::from_secs(60), |_| {});
     let log = node.log();
@@ -389,7 +389,8 @@ fn bad_input_is_rejected_counted_and_good_input_still_works() {
 fn latency_terrain_to_reconfig() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(7);
+    let dom = common::domain::domain();
+    let d = dom.id;
     let _node = start_node(dir.path(), d, &["-p", "dwell_time_s:=0.0"]);
     let out = run_peer(
         "latency",
@@ -417,7 +418,8 @@ fn rss_kb(pid: u32) -> u64 {
 fn memory_under_100_hz_input() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(7);
+    let dom = common::domain::domain();
+    let d = dom.id;
     let node = start_node(dir.path(), d, &[]);
     let secs = std::env::var("LOAD_SECONDS").unwrap_or_else(|_| "180".into());
     let pid = node.0.id();
@@ -486,7 +488,8 @@ fn unknown_soil_is_simulated_on_demand_or_falls_back() {
     let want_r = table.candidates[cell.winner.unwrap()].radius_m;
     for (offset, budget, want_source) in [(5u16, "30.0", 1u64), (6, "0.000001", 2)] {
         let dir = tempfile::tempdir().unwrap();
-        let d = domain(offset);
+        let dom = common::domain::domain();
+        let d = dom.id;
         let sh = shipped.to_str().unwrap().to_string();
         let node = start_node(
             dir.path(),

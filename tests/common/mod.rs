@@ -3,6 +3,8 @@
 //! so that one known candidate dominates every metric (the winner is then certain).
 #![allow(dead_code)]
 
+pub mod domain;
+
 use wheel_reconfig::physics::Soil;
 use wheel_reconfig::table::{
     Candidate, CandidateSpec, Cell, Grid, Metrics, RunSpec, Table, TerrainKind, Weights,
