@@ -234,7 +234,7 @@ fn cyclone_peer_drives_the_node_and_gets_table_values() {
 /// gets each command once; a late joiner gets exactly the last.
 #[test]
 fn live_reader_gets_each_command_once_and_a_late_joiner_only_the_last() {
-    let out = late_joiner(1, true);
+    let out = late_joiner(true);
     assert_eq!(
         out["matched_before_first"], 1,
         "the wheel_reconfig writer must exist before the first command: {out}"
@@ -259,12 +259,12 @@ fn live_reader_gets_each_command_once_and_a_late_joiner_only_the_last() {
 /// (RustDDS trims nothing without a matched reader; the node's anchor reader is one).
 #[test]
 fn late_joining_reader_gets_only_the_last_command_when_nobody_listened() {
-    late_joiner(3, false);
+    late_joiner(false);
 }
 
 /// Three commands, then (7 s later, past RustDDS's 6 s cache clean) a new Cyclone
 /// participant with a depth-10 transient-local reader: it must get exactly the last.
-fn late_joiner(offset: u16, live: bool) -> Value {
+fn late_joiner(live: bool) -> Value {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
     let dom = common::domain::domain();
@@ -486,7 +486,7 @@ fn unknown_soil_is_simulated_on_demand_or_falls_back() {
     )
     .unwrap();
     let want_r = table.candidates[cell.winner.unwrap()].radius_m;
-    for (offset, budget, want_source) in [(5u16, "30.0", 1u64), (6, "0.000001", 2)] {
+    for (budget, want_source) in [("30.0", 1u64), ("0.000001", 2)] {
         let dir = tempfile::tempdir().unwrap();
         let dom = common::domain::domain();
         let d = dom.id;
