@@ -539,3 +539,71 @@ fn a_normal_run_logs_a_few_dozen_lines_with_the_decisions() {
         );
     }
 }
+
+/// The node's decisions in its log: `r = … m source … (reason)` up to the label confidence.
+fn decisions(log: &str) -> Vec<String> {
+    log.lines()
+        .filter_map(|l| l.split_once("wheel_reconfig r = ").map(|(_, d)| d))
+        .map(|d| d.split(" (confidence").next().unwrap_or(d).to_string())
+        .collect()
+}
+
+/// Runs node + plant on a course with a 0.4 m dry-sand strip (≈ 4 s at 0.1 m/s) between
+/// Mars simulant, dwell 1 s; returns the node's decisions.
+fn strip_run(node_extra: &[&str], plant_extra: &[&str]) -> Vec<String> {
+    let dir = tempfile::tempdir().unwrap();
+    let dom = domain();
+    let course = dir.path().join("strip.yaml");
+    std::fs::write(
+        &course,
+        "name: strip\nsegments:\n  - {start_m: -5.0, end_m: 1.4, profile: flat, soil: mars_simulant}\n  \
+         - {start_m: 1.4, end_m: 1.8, profile: flat, soil: dry_sand}\n  \
+         - {start_m: 1.8, end_m: 40.0, profile: flat, soil: mars_simulant}\n",
+    )
+    .unwrap();
+    let table = Path::new(ROOT).join("config/lookup_table.yaml");
+    let node_log = dir.path().join("node.log");
+    let mut args = s(&["node", "--ros-args", "-p"]);
+    args.push(format!("table_file:={}", table.display()));
+    args.extend(s(&["-p", "dwell_time_s:=1.0"]));
+    args.extend(s(node_extra));
+    let mut node = spawn(&args, dom.id, &node_log, None);
+    // Ready: the start-up summary, or on simulated time the wait for /clock.
+    let ready = if node_extra.is_empty() {
+        "on domain"
+    } else {
+        "waiting for /clock"
+    };
+    wait_for_line(&node_log, ready, Duration::from_secs(20));
+    let mut pargs = s(&[
+        "plant",
+        "--course",
+        course.to_str().unwrap(),
+        "--duration",
+        "10",
+    ]);
+    pargs.extend(s(plant_extra));
+    let plant_log = dir.path().join("plant.log");
+    let mut plant = spawn(&pargs, dom.id, &plant_log, None);
+    let st = wait_exit(&mut plant, Duration::from_secs(60));
+    assert!(
+        st.success(),
+        "{}",
+        std::fs::read_to_string(&plant_log).unwrap()
+    );
+    signal(&node, "-INT");
+    assert!(wait_exit(&mut node, Duration::from_secs(20)).success());
+    decisions(&std::fs::read_to_string(&node_log).unwrap())
+}
+
+/// use_sim_time: with the plant at 5× real time publishing /clock, dwell and timeouts run
+/// on /clock and the decisions are those of a real-time run (on wall time at 5× the 1 s
+/// dwell would outlast the 4 s strip, which would never be commanded).
+#[test]
+fn simulated_time_at_five_times_real_time_decides_as_real_time() {
+    let real = strip_run(&[], &["--rate", "1"]);
+    let fast = strip_run(&["-p", "use_sim_time:=true"], &["--rate", "5", "--clock"]);
+    assert_eq!(real.len(), 3, "mars, dry sand, mars: {real:?}");
+    assert!(real[1].contains("dry_sand/flat"), "{real:?}");
+    assert_eq!(fast, real);
+}

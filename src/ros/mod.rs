@@ -8,6 +8,7 @@
 //! type names, QoS and our messages' CDR are the same for both. `ros2-client` warns at start
 //! when `ROS_DISTRO` differs from the build.
 
+pub mod clock;
 pub mod dds;
 pub mod node;
 pub mod params;

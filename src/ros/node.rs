@@ -5,31 +5,24 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use std::time::{Duration, Instant};
 
 use anyhow::{anyhow, Context as _};
 use ros2_client::{Context, Node, Publisher};
 use tokio::sync::mpsc;
 
+use super::clock::NodeClock;
 use super::params::NodeConfig;
 use super::{dds, qos};
 use crate::control::{Controller, Request, SimOutcome, Step};
 use crate::error::Error;
 use crate::msgs::{
-    DiagnosticArray, DiagnosticStatus, Header, KeyValue, PwmSetpoint, TerrainClass, WheelReconfig,
-    WheelState,
+    Clock, DiagnosticArray, DiagnosticStatus, Header, KeyValue, PwmSetpoint, TerrainClass,
+    WheelReconfig, WheelState,
 };
 use crate::table::{
     CandidateSimulator, OnDemand, OnDemandKey, PlantSimulator, SteadyStateSimulator, Table,
 };
-
-/// Wall-clock time, ns since the epoch (header stamps and the controller's clock).
-fn now_ns() -> u64 {
-    SystemTime::now()
-        .duration_since(UNIX_EPOCH)
-        .map(|d| u64::try_from(d.as_nanos()).unwrap_or(u64::MAX))
-        .unwrap_or(0)
-}
 
 /// Counters the shell adds to the controller's.
 #[derive(Debug, Default)]
@@ -144,8 +137,41 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         format!("{}/{}", cfg.namespace, cfg.node_name)
     };
     super::rosout::start(&mut node, &fqn)?;
+    let mut clock = NodeClock::new(cfg.use_sim_time);
+    let clock_sub = if cfg.use_sim_time {
+        let ct = dds::topic::<Clock>(&node, "/clock", &qos::clock())?;
+        Some(
+            node.create_subscription::<Clock>(&ct, Some(qos::clock()))
+                .map_err(|e| anyhow!("subscribing /clock: {e:?}"))?,
+        )
+    } else {
+        None
+    };
 
-    let mut ctl = Controller::new(cfg.controller.clone(), Arc::clone(&table), now_ns())?;
+    let mut diag_tick = tokio::time::interval(Duration::from_secs_f64(cfg.diagnostics_period_s));
+    diag_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    if let Some(cs) = &clock_sub {
+        tracing::info!("{fqn}: use_sim_time: waiting for /clock");
+        let waiting = || waiting_for_clock(&cfg, &fqn, &table);
+        loop {
+            tokio::select! {
+                r = dds::next(cs) => if let Ok((c, _)) = r {
+                    clock.on_clock(&c);
+                    break;
+                },
+                _ = diag_tick.tick() => {
+                    if let Err(e) = diag_pub.publish(waiting()) {
+                        tracing::warn!("publishing {}: {e:?}", t.diagnostics);
+                    }
+                }
+                _ = sigint.recv() => return Ok(()),
+                _ = sigterm.recv() => return Ok(()),
+            }
+        }
+        tracing::info!("{fqn}: /clock at {:.3} s", clock.now_ns() as f64 * 1e-9);
+    }
+
+    let mut ctl = Controller::new(cfg.controller.clone(), Arc::clone(&table), clock.now_ns())?;
     let simulator = simulator_for(&table);
     let (sim_tx, mut sim_rx) = mpsc::channel::<(OnDemandKey, SimOutcome)>(4);
     let mut shell = ShellStats::default();
@@ -160,8 +186,9 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
 
     let mut pwm_tick = tokio::time::interval(Duration::from_secs_f64(1.0 / cfg.pwm_rate_hz));
     pwm_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
-    let mut diag_tick = tokio::time::interval(Duration::from_secs_f64(cfg.diagnostics_period_s));
-    diag_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    // On simulated time the PWM tick is driven by /clock: due every 1/pwm_rate_hz of it.
+    let pwm_period_ns = (1e9 / cfg.pwm_rate_hz) as u64;
+    let mut next_pwm_ns = clock.now_ns().saturating_add(pwm_period_ns);
 
     loop {
         // Set when an input arrives: decision latency = controller step + publishing.
@@ -170,7 +197,7 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
             r = dds::next(&terrain_sub) => match r {
                 Ok((msg, _info)) => {
                     arrived = Some(Instant::now());
-                    ctl.on_terrain(now_ns(), &msg)
+                    ctl.on_terrain(clock.now_ns(), &msg)
                 }
                 Err(e) => {
                     shell.terrain_malformed += 1;
@@ -181,7 +208,7 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
             r = dds::next(&wheel_sub) => match r {
                 Ok((msg, _info)) => {
                     arrived = Some(Instant::now());
-                    ctl.on_wheel_state(now_ns(), &msg)
+                    ctl.on_wheel_state(clock.now_ns(), &msg)
                 }
                 Err(e) => {
                     shell.wheel_state_malformed += 1;
@@ -189,13 +216,30 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
                     Step::default()
                 }
             },
-            Some((key, outcome)) = sim_rx.recv() => ctl.on_simulated(now_ns(), &key, outcome),
-            _ = pwm_tick.tick() => {
+            Some((key, outcome)) = sim_rx.recv() => ctl.on_simulated(clock.now_ns(), &key, outcome),
+            _ = pwm_tick.tick(), if !clock.simulated() => {
                 reconfig_pub.drain();
-                ctl.tick(now_ns())
+                ctl.tick(clock.now_ns())
             }
+            r = next_clock(&clock_sub) => match r {
+                Ok((c, _)) => {
+                    let now = clock.on_clock(&c);
+                    if now >= next_pwm_ns {
+                        // Skip missed ticks rather than burst (a /clock jump).
+                        next_pwm_ns = next_pwm_ns.saturating_add(pwm_period_ns).max(now);
+                        reconfig_pub.drain();
+                        ctl.tick(now)
+                    } else {
+                        Step::default()
+                    }
+                }
+                Err(e) => {
+                    shell.last_rejection = format!("/clock: undecodable message: {e}");
+                    Step::default()
+                }
+            },
             _ = diag_tick.tick() => {
-                let d = diagnostics(&ctl, &mut shell, &table, &cfg, &fqn);
+                let d = diagnostics(&ctl, &mut shell, &table, &cfg, &fqn, clock.now_ns());
                 if let Err(e) = diag_pub.publish(d) {
                     shell.publish_errors += 1;
                     tracing::warn!("publishing {}: {e:?}", t.diagnostics);
@@ -224,7 +268,7 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
         }
     }
     // Shutdown: zero PWM first, give reliable delivery a moment, then leave.
-    let zero = ctl.stop(now_ns());
+    let zero = ctl.stop(clock.now_ns());
     if let Err(e) = pwm_pub.publish(zero) {
         tracing::warn!("publishing zero PWM on {}: {e:?}", t.pwm_setpoint);
     }
@@ -312,6 +356,35 @@ fn handle(
     }
 }
 
+/// The next `/clock` sample, or never without a `/clock` subscription.
+async fn next_clock(
+    sub: &Option<ros2_client::Subscription<Clock>>,
+) -> ros2_client::ReadResult<(Clock, ros2_client::MessageInfo)> {
+    match sub {
+        Some(s) => dds::next(s).await,
+        None => std::future::pending().await,
+    }
+}
+
+/// `/diagnostics` while `use_sim_time` waits for the first `/clock` (stamped 0: there is no
+/// time yet).
+fn waiting_for_clock(cfg: &NodeConfig, fqn: &str, table: &Table) -> DiagnosticArray {
+    DiagnosticArray {
+        header: Header::at(0, cfg.controller.frame_id.clone()),
+        status: vec![DiagnosticStatus {
+            level: DiagnosticStatus::WARN,
+            name: format!("{}: controller", cfg.node_name),
+            message: "waiting for /clock (use_sim_time is true)".into(),
+            hardware_id: fqn.to_string(),
+            values: vec![
+                kv("use_sim_time", true),
+                kv("table.file", cfg.table_file.display()),
+                kv("table.fingerprint", &table.fingerprint),
+            ],
+        }],
+    }
+}
+
 fn kv(key: &str, value: impl ToString) -> KeyValue {
     KeyValue {
         key: key.into(),
@@ -334,9 +407,9 @@ fn diagnostics(
     table: &Table,
     cfg: &NodeConfig,
     fqn: &str,
+    now: u64,
 ) -> DiagnosticArray {
     let s = ctl.stats();
-    let now = now_ns();
     let rejected = s.terrain_rejected
         + s.wheel_state_rejected
         + shell.terrain_malformed
@@ -365,6 +438,7 @@ fn diagnostics(
         kv("table.file", cfg.table_file.display()),
         kv("table.fingerprint", &table.fingerprint),
         kv("table.model", &table.model),
+        kv("use_sim_time", cfg.use_sim_time),
         kv("last_rejection", &shell.last_rejection),
         kv(
             "last_decision.latency_us",

@@ -57,6 +57,8 @@ pub struct NodeConfig {
     /// 0: new writer before each publish; > 0: publish, then swap writers after this, s.
     pub latch_swap_delay_s: f64,
     pub topics: Topics,
+    /// Dwell, timeouts, the PWM tick and stamps follow `/clock` instead of the wall clock.
+    pub use_sim_time: bool,
 }
 
 /// Every parameter: name, type and meaning (also the text of `config/node.yaml`).
@@ -323,6 +325,7 @@ pub fn load(extra_files: &[PathBuf], args: &RosArgs, domain: Option<&str>) -> Re
         qos_depth: 10,
         latch_single_sample: true,
         latch_swap_delay_s: 0.2,
+        use_sim_time: false,
         topics: Topics {
             terrain_class: String::new(),
             wheel_state: String::new(),
@@ -574,6 +577,7 @@ fn set(cfg: &mut NodeConfig, name: &str, v: &Value, at: &str) -> Result<()> {
         }
         "diagnostics_period_s" => cfg.diagnostics_period_s = seconds_of(name, at, v)?,
         "latch_single_sample" => cfg.latch_single_sample = bool_of(name, at, v)?,
+        "use_sim_time" => cfg.use_sim_time = bool_of(name, at, v)?,
         "latch_swap_delay_s" => {
             let x = f64_of(name, at, v)?;
             if !(0.0..=60.0).contains(&x) {
@@ -601,11 +605,6 @@ fn set(cfg: &mut NodeConfig, name: &str, v: &Value, at: &str) -> Result<()> {
         "pi.kp" => c.pi.kp = f64_of(name, at, v)?,
         "pi.ki" => c.pi.ki = f64_of(name, at, v)?,
         "pi.trim_limit_pct" => c.pi.trim_limit_pct = f64_of(name, at, v)?,
-        "use_sim_time" => {
-            if bool_of(name, at, v)? {
-                return Err(bad(name, at, v, "false (simulated time is not supported)"));
-            }
-        }
         _ => {
             let known: Vec<&str> = PARAMETERS.iter().map(|p| p.0).collect();
             return Err(Error::Config {

@@ -35,3 +35,9 @@ pub fn input(kind: InputQos, depth: usize) -> QosProfile {
 pub fn latched() -> QosProfile {
     ros_default(1).durability(Durability::TransientLocal)
 }
+
+/// `/clock` subscription: rclcpp's clock profile (best effort, keep-last 1; it matches
+/// reliable and best-effort publishers).
+pub fn clock() -> QosProfile {
+    sensor_data().history(History::KeepLast { depth: 1 })
+}
