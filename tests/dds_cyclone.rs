@@ -46,6 +46,10 @@ impl Proc {
 }
 
 fn start_node(dir: &Path, domain: u16, extra: &[&str]) -> Proc {
+    start_node_env(dir, domain, extra, &[])
+}
+
+fn start_node_env(dir: &Path, domain: u16, extra: &[&str], env: &[(&str, &str)]) -> Proc {
     let table = dir.join("table.yaml");
     common::table().save(&table).unwrap();
     let log = dir.join("node.log");
@@ -70,6 +74,7 @@ fn start_node(dir: &Path, domain: u16, extra: &[&str]) -> Proc {
         .args(&args)
         .env("ROS_DOMAIN_ID", domain.to_string())
         .env("RUST_LOG", "info")
+        .envs(env.iter().copied())
         .stdout(Stdio::null())
         .stderr(std::fs::File::create(&log).unwrap())
         .spawn()
@@ -340,6 +345,34 @@ fn log_lines_go_to_rosout_and_the_switches_turn_each_output_off() {
     assert!(out["ok"].as_bool().unwrap(), "{out}");
     assert_eq!(out["writers"], 0, "{out}");
     assert_eq!(out["logs"], serde_json::json!([]), "{out}");
+}
+
+/// ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST: the node still talks to a same-host peer (on
+/// loopback); ROS_STATIC_PEERS, which RustDDS cannot honour, is said once at start-up.
+#[test]
+fn localhost_discovery_range_works_and_static_peers_are_warned_about_once() {
+    require_cyclonedds();
+    let dir = tempfile::tempdir().unwrap();
+    let dom = common::domain::domain();
+    let node = start_node_env(
+        dir.path(),
+        dom.id,
+        &[],
+        &[
+            ("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST"),
+            ("ROS_STATIC_PEERS", "192.0.2.77"),
+        ],
+    );
+    let out = run_peer("rosout", dom.id, "", &[], Duration::from_secs(60), |_| {});
+    let log = node.log();
+    assert!(out["ok"].as_bool().unwrap(), "{out}\n{log}");
+    assert_eq!(
+        log.matches("ROS_STATIC_PEERS=192.0.2.77 is ignored")
+            .count(),
+        1,
+        "{log}"
+    );
+    assert!(log.contains("DDS discovery range LOCALHOST"), "{log}");
 }
 
 #[test]
