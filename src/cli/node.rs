@@ -74,7 +74,7 @@ fn describe(cfg: &NodeConfig) -> serde_json::Value {
             "wheel_state": qos_name(cfg.wheel_state_qos),
             "pwm_setpoint": qos_name(cfg.pwm_qos),
             "depth": cfg.qos_depth,
-            "wheel_reconfig": "reliable, transient_local, keep_last 1",
+            "wheel_reconfig": crate::ros::interface::WHEEL_RECONFIG.qos.to_string(),
         },
     })
 }

@@ -10,6 +10,7 @@
 
 pub mod clock;
 pub mod dds;
+pub mod interface;
 pub mod node;
 pub mod params;
 pub mod plant_node;

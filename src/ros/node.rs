@@ -139,7 +139,7 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
     super::rosout::start(&mut node, &fqn)?;
     let mut clock = NodeClock::new(cfg.use_sim_time);
     let clock_sub = if cfg.use_sim_time {
-        let ct = dds::topic::<Clock>(&node, "/clock", &qos::clock())?;
+        let ct = dds::topic::<Clock>(&node, super::interface::CLOCK.name, &qos::clock())?;
         Some(
             node.create_subscription::<Clock>(&ct, Some(qos::clock()))
                 .map_err(|e| anyhow!("subscribing /clock: {e:?}"))?,

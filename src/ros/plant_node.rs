@@ -17,7 +17,7 @@ use ros2_client::Publisher;
 use serde::Serialize;
 
 use super::params::{self, InputQos, RosArgs};
-use super::{dds, qos};
+use super::{dds, interface, qos};
 use crate::error::{Error, Result};
 use crate::msgs::{
     check_lengths, Clock, Header, PwmSetpoint, RosMessage, TerrainClass, Time, Validate,
@@ -111,11 +111,11 @@ impl PlantNodeConfig {
         let topic = |default: &str| remapped(&namespace, &node_name, &remaps, default);
         Ok(PlantNodeConfig {
             topics: PlantTopics {
-                wheel_state: topic("wheel_state"),
-                terrain_class: topic("terrain_class"),
-                wheel_reconfig: topic("wheel_reconfig"),
-                pwm_setpoint: topic("pwm_setpoint"),
-                clock: topic("/clock"),
+                wheel_state: topic(interface::WHEEL_STATE.name),
+                terrain_class: topic(interface::TERRAIN_CLASS.name),
+                wheel_reconfig: topic(interface::WHEEL_RECONFIG.name),
+                pwm_setpoint: topic(interface::PWM_SETPOINT.name),
+                clock: topic(interface::CLOCK.name),
             },
             node_name,
             namespace,
@@ -619,7 +619,7 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
         &params::resolve(&cfg.namespace, &cfg.node_name, &cfg.node_name),
     )?;
     let t = &cfg.topics;
-    let reliable = qos::ros_default(10);
+    let reliable = interface::WHEEL_STATE.qos.to_dds();
     let state_topic = dds::topic::<WheelState>(&node, &t.wheel_state, &reliable)?;
     let terrain_topic = dds::topic::<TerrainClass>(&node, &t.terrain_class, &reliable)?;
     let reconfig_topic = dds::topic::<WheelReconfig>(&node, &t.wheel_reconfig, &qos::latched())?;

@@ -10,10 +10,11 @@ use ros2_client::{Name, Node};
 use serde::Serialize;
 use tokio::sync::mpsc;
 
+use super::dds;
+use super::interface::{self, Qos, TopicSpec};
 use super::params::RosArgs;
 use super::plant_node::{names, remapped};
-use super::{dds, qos};
-use crate::bag::{BagWriter, QosProfile, WriterOptions};
+use crate::bag::{BagWriter, WriterOptions};
 use crate::error::{Error, Result};
 use crate::msgs::{
     encode_payload, Clock, DiagnosticArray, PwmSetpoint, RosMessage, TerrainClass, WheelReconfig,
@@ -52,17 +53,24 @@ impl Kind {
         }
     }
 
+    /// The topic's declaration.
+    pub fn spec(self) -> TopicSpec {
+        match self {
+            Kind::TerrainClass => interface::TERRAIN_CLASS,
+            Kind::WheelState => interface::WHEEL_STATE,
+            Kind::WheelReconfig => interface::WHEEL_RECONFIG,
+            Kind::PwmSetpoint => interface::PWM_SETPOINT,
+            Kind::Diagnostics => interface::DIAGNOSTICS,
+            Kind::Clock => interface::CLOCK,
+        }
+    }
+
     /// The type a topic name implies (its last component), if any.
     fn from_topic(name: &str) -> Option<Kind> {
-        match name.rsplit('/').next().unwrap_or(name) {
-            "terrain_class" => Some(Kind::TerrainClass),
-            "wheel_state" => Some(Kind::WheelState),
-            "wheel_reconfig" => Some(Kind::WheelReconfig),
-            "pwm_setpoint" => Some(Kind::PwmSetpoint),
-            "diagnostics" => Some(Kind::Diagnostics),
-            "clock" => Some(Kind::Clock),
-            _ => None,
-        }
+        let last = |n: &str| n.rsplit('/').next().unwrap_or(n).to_string();
+        Kind::ALL
+            .into_iter()
+            .find(|k| last(k.spec().name) == last(name))
     }
 
     /// `pkg/msg/Type` or just `Type`.
@@ -75,12 +83,12 @@ impl Kind {
 
 /// The topics recorded when none are given (relative ones resolve in the namespace).
 pub const DEFAULT_TOPICS: [&str; 6] = [
-    "terrain_class",
-    "wheel_state",
-    "wheel_reconfig",
-    "pwm_setpoint",
-    "/diagnostics",
-    "/clock",
+    interface::TOPICS[0].name,
+    interface::TOPICS[1].name,
+    interface::TOPICS[2].name,
+    interface::TOPICS[3].name,
+    interface::TOPICS[4].name,
+    interface::TOPICS[5].name,
 ];
 
 /// What to record.
@@ -242,15 +250,16 @@ async fn serve(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
     let mut ids = Vec::new();
     for (i, (name, kind)) in cfg.topics.iter().enumerate() {
         let latched = *kind == Kind::WheelReconfig;
-        let (dds_qos, bag_qos) = if latched {
-            (qos::latched(), QosProfile::latched(1))
+        // Readers that miss nothing a publisher offers (a reliable reader would ignore a
+        // best-effort writer), recorded with the profile they subscribed with.
+        let q = if latched {
+            kind.spec().qos
         } else if cfg.best_effort {
-            let mut q = QosProfile::reliable(5);
-            q.reliability = 2;
-            (qos::sensor_data(), q)
+            Qos::sensor_data()
         } else {
-            (qos::ros_default(10), QosProfile::reliable(10))
+            Qos::reliable(10)
         };
+        let (dds_qos, bag_qos) = (q.to_dds(), q.to_bag());
         let tx = tx.clone();
         let id = match kind {
             Kind::TerrainClass => {

@@ -6,24 +6,18 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{mpsc, Mutex};
-use std::time::{Duration, SystemTime, UNIX_EPOCH};
+use std::time::{SystemTime, UNIX_EPOCH};
 
 use anyhow::anyhow;
 use ros2_client::log::Log;
-use ros2_client::qos::{Durability, History, QosProfile, Reliability, WhenFull};
+use ros2_client::qos::QosProfile;
 use ros2_client::{MessageTypeName, Name, Node};
 use tracing::field::{Field, Visit};
 use tracing_subscriber::layer::Context;
 
 /// rcl's `/rosout` profile: reliable, transient-local, keep-last 1000, lifespan 10 s.
 pub fn qos() -> QosProfile {
-    QosProfile::subscription_default()
-        .reliability(Reliability::Reliable {
-            when_full: WhenFull::DEFAULT,
-        })
-        .durability(Durability::TransientLocal)
-        .history(History::KeepLast { depth: 1000 })
-        .lifespan(Some(Duration::from_secs(10)))
+    super::interface::ROSOUT.qos.to_dds()
 }
 
 /// Queued lines before the writer exists or while it is slow.
@@ -116,7 +110,8 @@ pub fn start(node: &mut Node, fqn: &str) -> anyhow::Result<()> {
     }
     let name = logger_name(fqn);
     let qos = qos();
-    let n = Name::parse("/rosout").map_err(|e| anyhow!("topic name /rosout: {e:?}"))?;
+    let n = Name::parse(super::interface::ROSOUT.name)
+        .map_err(|e| anyhow!("topic name /rosout: {e:?}"))?;
     let topic = node
         .create_topic(&n, MessageTypeName::new("rcl_interfaces", "Log"), &qos)
         .map_err(|e| anyhow!("cannot create topic /rosout: {e:?}"))?;
