@@ -224,9 +224,15 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
             r = next_clock(&clock_sub) => match r {
                 Ok((c, _)) => {
                     let now = clock.on_clock(&c);
-                    if now >= next_pwm_ns {
-                        // Skip missed ticks rather than burst (a /clock jump).
-                        next_pwm_ns = next_pwm_ns.saturating_add(pwm_period_ns).max(now);
+                    // A /clock that jumped back (a replayed bag looping) restarts the tick.
+                    let back = next_pwm_ns > now.saturating_add(2 * pwm_period_ns);
+                    if now >= next_pwm_ns || back {
+                        // Skip missed ticks rather than burst (a /clock jump forward).
+                        next_pwm_ns = if back {
+                            now.saturating_add(pwm_period_ns)
+                        } else {
+                            next_pwm_ns.saturating_add(pwm_period_ns).max(now)
+                        };
                         reconfig_pub.drain();
                         ctl.tick(now)
                     } else {
