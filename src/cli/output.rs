@@ -86,7 +86,15 @@ pub fn log_filter(
             }
         }
     }
-    Ok(std::iter::once(base)
+    // A rule replaces the base's directive for the same target (e.g. `rustdds=off`).
+    let targets: Vec<String> = rules
+        .iter()
+        .filter_map(|r| r.split_once('=').map(|(t, _)| format!("{t}=")))
+        .collect();
+    Ok(base
+        .split(',')
+        .filter(|d| !d.is_empty() && !targets.iter().any(|t| d.starts_with(t.as_str())))
+        .map(str::to_string)
         .chain(rules)
         .collect::<Vec<_>>()
         .join(","))
@@ -144,10 +152,12 @@ mod tests {
         ];
         assert_eq!(
             log_filter(None, &rules, "wheel_reconfig").unwrap(),
-            format!(
-                "{},wheel_reconfig=debug,rustdds::rtps=warn",
-                super::DEFAULT_FILTER
-            )
+            "warn,rustdds=off,wheel_reconfig=debug,rustdds::rtps=warn"
+        );
+        let dds = vec![(Some("rustdds".to_string()), "info".to_string())];
+        assert_eq!(
+            log_filter(None, &dds, "wheel_reconfig").unwrap(),
+            "warn,wheel_reconfig=info,rustdds=info"
         );
         let all = vec![(None, "error".to_string())];
         assert_eq!(log_filter(Some("info"), &all, "n").unwrap(), "error");
