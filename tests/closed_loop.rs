@@ -1,6 +1,6 @@
 //! Closed loop over loopback DDS: `wheel-reconfig node` + `wheel-reconfig plant` (10× real
-//! time, label flicker on) + `wheel-reconfig record`, each its own process on a unique
-//! ROS_DOMAIN_ID. The course changes soil, then slope; the expected radii are read straight
+//! time, label flicker on) + `wheel-reconfig record`, each its own process on a ROS_DOMAIN_ID
+//! no concurrent run uses (tests/common/domain.rs). The course changes soil, then slope; the expected radii are read straight
 //! from the shipped table file's cells (serde_yaml), not through the table code.
 
 use std::path::{Path, PathBuf};
@@ -14,10 +14,9 @@ use wheel_reconfig::msgs::{TerrainClass, WheelReconfig, WheelState};
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const BIN: &str = env!("CARGO_BIN_EXE_wheel-reconfig");
 
-/// Domains 221–232 (the node's DDS tests use 20–219); offsets 0–5, one per DDS run.
-fn domain(offset: u16) -> u16 {
-    221 + (std::process::id() % 2) as u16 * 6 + offset
-}
+mod common;
+
+use common::domain::domain;
 
 struct Proc(Child);
 
@@ -29,21 +28,32 @@ impl Drop for Proc {
 }
 
 fn spawn(args: &[String], domain: u16, log: &Path, stdout: Option<&Path>) -> Proc {
+    spawn_logging(args, domain, log, stdout, Some("info,rustdds=off"))
+}
+
+/// `rust_log`: the `RUST_LOG` value, or `None` to run with the default logging.
+fn spawn_logging(
+    args: &[String],
+    domain: u16,
+    log: &Path,
+    stdout: Option<&Path>,
+    rust_log: Option<&str>,
+) -> Proc {
     let out = match stdout {
         Some(p) => Stdio::from(std::fs::File::create(p).unwrap()),
         None => Stdio::null(),
     };
-    Proc(
-        Command::new(BIN)
-            .args(args)
-            .current_dir(ROOT)
-            .env("ROS_DOMAIN_ID", domain.to_string())
-            .env("RUST_LOG", "info,rustdds=off")
-            .stdout(out)
-            .stderr(std::fs::File::create(log).unwrap())
-            .spawn()
-            .unwrap(),
-    )
+    let mut cmd = Command::new(BIN);
+    cmd.args(args)
+        .current_dir(ROOT)
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .env_remove("RUST_LOG")
+        .stdout(out)
+        .stderr(std::fs::File::create(log).unwrap());
+    if let Some(v) = rust_log {
+        cmd.env("RUST_LOG", v);
+    }
+    Proc(cmd.spawn().unwrap())
 }
 
 fn signal(p: &Proc, sig: &str) {
@@ -63,6 +73,24 @@ fn wait_exit(p: &mut Proc, timeout: Duration) -> std::process::ExitStatus {
         std::thread::sleep(Duration::from_millis(50));
     }
     panic!("process {} did not exit within {timeout:?}", p.0.id());
+}
+
+/// Waits until the log file has a line containing `needle` (a process's start-up summary
+/// is logged once its DDS endpoints exist).
+fn wait_for_line(log: &Path, needle: &str, timeout: Duration) {
+    let end = Instant::now() + timeout;
+    while Instant::now() < end {
+        let text = std::fs::read_to_string(log).unwrap_or_default();
+        if text.lines().any(|l| l.contains(needle)) {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    panic!(
+        "no line with '{needle}' in {} within {timeout:?}:\n{}",
+        log.display(),
+        std::fs::read_to_string(log).unwrap_or_default()
+    );
 }
 
 /// Winner radius of a cell in the table file (soil, "flat" or slope in degrees).
@@ -93,7 +121,8 @@ fn s(v: &[&str]) -> Vec<String> {
 #[test]
 fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(0);
+    let dom = domain();
+    let d = dom.id;
     let table = Path::new(ROOT).join("config/lookup_table.yaml");
     let course = Path::new(ROOT).join("config/courses/soil_and_slope_change.yaml");
     let bag: PathBuf = dir.path().join("closed_loop.mcap");
@@ -120,7 +149,18 @@ fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
         &dir.path().join("node.log"),
         None,
     );
-    std::thread::sleep(Duration::from_secs(2));
+    // Node and recorder have their readers before the plant publishes; the rest is DDS
+    // discovery, which every input (repeated at ≥ 1 Hz) and the latched command tolerate.
+    wait_for_line(
+        &dir.path().join("node.log"),
+        "on domain",
+        Duration::from_secs(20),
+    );
+    wait_for_line(
+        &dir.path().join("record.log"),
+        "recording",
+        Duration::from_secs(20),
+    );
     // 130 s of plant time at 10× real time; terrain at 1 Hz plant time = 10 Hz wall.
     let plant_json = dir.path().join("plant.json");
     let mut plant = spawn(
@@ -189,12 +229,11 @@ fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
         let m = m.unwrap();
         *counts.entry(m.topic.to_string()).or_default() += 1;
         match &*m.topic {
-            // The node may deliver a command twice (writer swap): a repeat is not a new one.
+            // One writer: each command arrives once (a repeat would be the same sample).
             "/wheel_reconfig" => {
                 let r = m.decode::<WheelReconfig>().unwrap();
-                if reconfigs.last() != Some(&r) {
-                    reconfigs.push(r);
-                }
+                assert_ne!(reconfigs.last(), Some(&r), "a command recorded twice");
+                reconfigs.push(r);
             }
             "/terrain_class" => {
                 let t = m.decode::<TerrainClass>().unwrap();
@@ -287,7 +326,8 @@ fn plant_rejects_out_of_range_flags_naming_them() {
 #[test]
 fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(1);
+    let dom = domain();
+    let d = dom.id;
     let bag = dir.path().join("ns.mcap");
     let mut rec = spawn(
         &s(&[
@@ -303,7 +343,11 @@ fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
         &dir.path().join("record.log"),
         Some(&dir.path().join("record.json")),
     );
-    std::thread::sleep(Duration::from_secs(1));
+    wait_for_line(
+        &dir.path().join("record.log"),
+        "recording",
+        Duration::from_secs(20),
+    );
     let plant_json = dir.path().join("plant.json");
     let mut plant = spawn(
         &s(&[
@@ -321,7 +365,12 @@ fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
         &dir.path().join("plant.log"),
         Some(&plant_json),
     );
-    std::thread::sleep(Duration::from_secs(4));
+    // Three seconds of plant time (status every 0.5 s), then SIGTERM.
+    wait_for_line(
+        &dir.path().join("plant.log"),
+        "plant t=3.",
+        Duration::from_secs(30),
+    );
     signal(&plant, "-TERM");
     let st = wait_exit(&mut plant, Duration::from_secs(20));
     let log = std::fs::read_to_string(dir.path().join("plant.log")).unwrap();
@@ -402,9 +451,10 @@ fn node_plant_report(d: u16, node_args: &[&str], plant_args: &[&str]) -> (Value,
 fn best_effort_pwm_reaches_the_plant_only_with_a_matching_reader() {
     let be = ["-p", "qos.pwm_setpoint:=sensor_data"];
     // SPEC §9: a reliable reader ignores a best-effort writer.
-    let (mismatched, _) = node_plant_report(domain(2), &be, &[]);
+    let dom = domain();
+    let (mismatched, _) = node_plant_report(dom.id, &be, &[]);
     assert_eq!(mismatched["counters"]["pwm_applied"], 0, "{mismatched}");
-    let (matched, _) = node_plant_report(domain(3), &be, &["--pwm-qos", "sensor_data"]);
+    let (matched, _) = node_plant_report(dom.id, &be, &["--pwm-qos", "sensor_data"]);
     assert!(
         matched["counters"]["pwm_applied"].as_u64().unwrap() > 20,
         "{matched}"
@@ -415,10 +465,145 @@ fn best_effort_pwm_reaches_the_plant_only_with_a_matching_reader() {
 #[test]
 fn injected_actuator_fault_makes_the_node_hold_and_say_so() {
     // Fault from 1 s of plant time: the node sees FAULT in wheel_state and publishes HOLD.
-    let (report, log) = node_plant_report(domain(4), &[], &["--fault-at", "1.0"]);
+    let dom = domain();
+    let (report, log) = node_plant_report(dom.id, &[], &["--fault-at", "1.0"]);
     assert_eq!(report["stopped_by"], "duration");
     assert!(
         log.contains("source 3 (actuator FAULT"),
         "no HOLD on the fault:\n{log}"
     );
+}
+
+/// Default logging (no RUST_LOG): node + plant for 10 s of a course with terrain changes
+/// write a few dozen lines each, and the node's decisions are among them.
+#[test]
+fn a_normal_run_logs_a_few_dozen_lines_with_the_decisions() {
+    let dir = tempfile::tempdir().unwrap();
+    let dom = domain();
+    let d = dom.id;
+    let table = Path::new(ROOT).join("config/lookup_table.yaml");
+    let node_log = dir.path().join("node.log");
+    let mut node = spawn_logging(
+        &[
+            s(&["node", "--ros-args", "-p"]),
+            vec![format!("table_file:={}", table.display())],
+            s(&["-p", "dwell_time_s:=0.5"]),
+        ]
+        .concat(),
+        d,
+        &node_log,
+        None,
+        None,
+    );
+    let plant_log = dir.path().join("plant.log");
+    let mut plant = spawn_logging(
+        &s(&[
+            "plant",
+            "--course",
+            "config/courses/soil_and_slope_change.yaml",
+            "--rate",
+            "10",
+            "--duration",
+            "100",
+            "--clock",
+            "--status-period",
+            "5",
+        ]),
+        d,
+        &plant_log,
+        None,
+        None,
+    );
+    let st = wait_exit(&mut plant, Duration::from_secs(60));
+    signal(&node, "-INT");
+    assert!(wait_exit(&mut node, Duration::from_secs(20)).success());
+    let node_text = std::fs::read_to_string(&node_log).unwrap();
+    let plant_text = std::fs::read_to_string(&plant_log).unwrap();
+    assert!(st.success(), "{plant_text}");
+    let (n, p) = (node_text.lines().count(), plant_text.lines().count());
+    println!("lines: node {n}, plant {p}");
+    assert!(n <= 40, "node wrote {n} lines:\n{node_text}");
+    assert!(p <= 40, "plant wrote {p} lines:\n{plant_text}");
+    let decisions = node_text
+        .lines()
+        .filter(|l| l.contains("wheel_reconfig r = "))
+        .count();
+    assert!(
+        decisions >= 2,
+        "no decisions in the node's log:\n{node_text}"
+    );
+    for text in [&node_text, &plant_text] {
+        assert!(
+            !text.contains("rustdds"),
+            "RustDDS lines by default:\n{text}"
+        );
+    }
+}
+
+/// The node's decisions in its log: `r = … m source … (reason)` up to the label confidence.
+fn decisions(log: &str) -> Vec<String> {
+    log.lines()
+        .filter_map(|l| l.split_once("wheel_reconfig r = ").map(|(_, d)| d))
+        .map(|d| d.split(" (confidence").next().unwrap_or(d).to_string())
+        .collect()
+}
+
+/// Runs node + plant on a course with a 0.4 m dry-sand strip (≈ 4 s at 0.1 m/s) between
+/// Mars simulant, dwell 1 s; returns the node's decisions.
+fn strip_run(node_extra: &[&str], plant_extra: &[&str]) -> Vec<String> {
+    let dir = tempfile::tempdir().unwrap();
+    let dom = domain();
+    let course = dir.path().join("strip.yaml");
+    std::fs::write(
+        &course,
+        "name: strip\nsegments:\n  - {start_m: -5.0, end_m: 1.4, profile: flat, soil: mars_simulant}\n  \
+         - {start_m: 1.4, end_m: 1.8, profile: flat, soil: dry_sand}\n  \
+         - {start_m: 1.8, end_m: 40.0, profile: flat, soil: mars_simulant}\n",
+    )
+    .unwrap();
+    let table = Path::new(ROOT).join("config/lookup_table.yaml");
+    let node_log = dir.path().join("node.log");
+    let mut args = s(&["node", "--ros-args", "-p"]);
+    args.push(format!("table_file:={}", table.display()));
+    args.extend(s(&["-p", "dwell_time_s:=1.0"]));
+    args.extend(s(node_extra));
+    let mut node = spawn(&args, dom.id, &node_log, None);
+    // Ready: the start-up summary, or on simulated time the wait for /clock.
+    let ready = if node_extra.is_empty() {
+        "on domain"
+    } else {
+        "waiting for /clock"
+    };
+    wait_for_line(&node_log, ready, Duration::from_secs(20));
+    let mut pargs = s(&[
+        "plant",
+        "--course",
+        course.to_str().unwrap(),
+        "--duration",
+        "10",
+    ]);
+    pargs.extend(s(plant_extra));
+    let plant_log = dir.path().join("plant.log");
+    let mut plant = spawn(&pargs, dom.id, &plant_log, None);
+    let st = wait_exit(&mut plant, Duration::from_secs(60));
+    assert!(
+        st.success(),
+        "{}",
+        std::fs::read_to_string(&plant_log).unwrap()
+    );
+    signal(&node, "-INT");
+    assert!(wait_exit(&mut node, Duration::from_secs(20)).success());
+    decisions(&std::fs::read_to_string(&node_log).unwrap())
+}
+
+/// use_sim_time: with the plant at 5× real time publishing /clock, dwell and timeouts run
+/// on /clock and the decisions are those of a real-time run (on wall time at 5× the 1 s
+/// dwell would outlast the 4 s strip, which would never be commanded).
+#[test]
+fn simulated_time_at_five_times_real_time_decides_as_real_time() {
+    let real = strip_run(&[], &["--rate", "1"]);
+    let fast = strip_run(&["-p", "use_sim_time:=true"], &["--rate", "5", "--clock"]);
+    assert_eq!(real.len(), 3, "mars, dry sand, mars: {real:?}");
+    assert!(real[1].contains("dry_sand/flat"), "{real:?}");
+    assert_eq!(fast, real);
 }

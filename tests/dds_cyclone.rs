@@ -1,7 +1,7 @@
 //! Interop with a real ROS 2 middleware: Eclipse Cyclone DDS (Python `cyclonedds`, loopback
 //! only) publishes terrain and wheel state to the `wheel-reconfig node` binary with ROS 2
 //! topic/type naming and checks what comes back against the table and the motor law.
-//! Each test uses its own ROS_DOMAIN_ID and stops by itself; a missing `cyclonedds` fails.
+//! Each test holds a ROS_DOMAIN_ID no concurrent run uses (tests/common/domain.rs) and stops by itself; a missing `cyclonedds` fails.
 
 mod common;
 
@@ -16,10 +16,6 @@ use wheel_reconfig::physics::contact::rigid_equilibrium;
 use wheel_reconfig::physics::{Soil, Wheel};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
-
-fn domain(offset: u16) -> u16 {
-    20 + (std::process::id() % 25) as u16 * 8 + offset
-}
 
 fn require_cyclonedds() {
     let out = Command::new("python3")
@@ -50,6 +46,10 @@ impl Proc {
 }
 
 fn start_node(dir: &Path, domain: u16, extra: &[&str]) -> Proc {
+    start_node_env(dir, domain, extra, &[])
+}
+
+fn start_node_env(dir: &Path, domain: u16, extra: &[&str], env: &[(&str, &str)]) -> Proc {
     let table = dir.join("table.yaml");
     common::table().save(&table).unwrap();
     let log = dir.join("node.log");
@@ -74,6 +74,7 @@ fn start_node(dir: &Path, domain: u16, extra: &[&str]) -> Proc {
         .args(&args)
         .env("ROS_DOMAIN_ID", domain.to_string())
         .env("RUST_LOG", "info")
+        .envs(env.iter().copied())
         .stdout(Stdio::null())
         .stderr(std::fs::File::create(&log).unwrap())
         .spawn()
@@ -154,7 +155,8 @@ fn thesis_duty(tau: f64, omega: f64) -> f64 {
 fn cyclone_peer_drives_the_node_and_gets_table_values() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(0);
+    let dom = common::domain::domain();
+    let d = dom.id;
     let mut node = start_node(dir.path(), d, &["-r", "__ns:=/rover"]);
     let mut termed = false;
     let out = run_peer("interop", d, "/rover", &[], Duration::from_secs(60), |l| {
@@ -233,39 +235,54 @@ fn cyclone_peer_drives_the_node_and_gets_table_values() {
     assert!(status.success(), "{status:?}\n{}", node.log());
 }
 
+/// One writer from the node's start: a live reader matches it before the first command and
+/// gets each command once; a late joiner gets exactly the last.
 #[test]
-fn late_joining_reader_gets_only_the_last_command() {
-    late_joiner(1, "0.2", true);
+fn live_reader_gets_each_command_once_and_a_late_joiner_only_the_last() {
+    let out = late_joiner(true);
+    assert_eq!(
+        out["matched_before_first"], 1,
+        "the wheel_reconfig writer must exist before the first command: {out}"
+    );
+    let live = out["live"].as_array().unwrap();
+    let keys: Vec<&str> = live
+        .iter()
+        .map(|r| r["terrain_key"].as_str().unwrap())
+        .collect();
+    // Three commands, each received once (a repeat would carry the same header stamp).
+    assert_eq!(
+        keys,
+        ["dry_sand/flat", "dry_sand/slope:10", "dry_sand/slope:20"],
+        "{out}"
+    );
+    let stamps: std::collections::BTreeSet<String> =
+        live.iter().map(|r| r["stamp"].to_string()).collect();
+    assert_eq!(stamps.len(), live.len(), "a command arrived twice: {out}");
 }
 
-#[test]
-fn late_joining_reader_gets_only_the_last_command_with_a_writer_per_command() {
-    late_joiner(4, "0.0", true);
-}
-
-/// SPEC §9's trap: with no reader while commands go out, RustDDS keeps them all.
+/// With nobody listening while the commands go out, a late joiner still gets only the last
+/// (RustDDS trims nothing without a matched reader; the node's anchor reader is one).
 #[test]
 fn late_joining_reader_gets_only_the_last_command_when_nobody_listened() {
-    late_joiner(3, "0.2", false);
+    late_joiner(false);
 }
 
-/// Three commands, then a new Cyclone participant with a transient-local reader.
-/// `LATCH_SINGLE_SAMPLE=false` in the environment turns the node's fix off (to see the trap).
-fn late_joiner(offset: u16, swap: &str, live: bool) {
+/// Three commands, then (7 s later, past RustDDS's 6 s cache clean) a new Cyclone
+/// participant with a depth-10 transient-local reader: it must get exactly the last.
+fn late_joiner(live: bool) -> Value {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(offset);
-    let latch = std::env::var("LATCH_SINGLE_SAMPLE").unwrap_or_else(|_| "true".into());
+    let dom = common::domain::domain();
+    let d = dom.id;
     let node = start_node(
         dir.path(),
         d,
         &[
             "-p",
-            &format!("latch_swap_delay_s:={swap}"),
-            "-p",
             "diagnostics_period_s:=0.2",
+            // No re-sends to the peer's (never moving) wheels during the wait.
             "-p",
-            &format!("latch_single_sample:={latch}"),
+            "retry_s:=1000.0",
         ],
     );
     let live_env = if live { "1" } else { "0" };
@@ -291,13 +308,79 @@ fn late_joiner(offset: u16, swap: &str, live: bool) {
         .map(|k| k.as_str().unwrap())
         .collect();
     assert_eq!(late, ["dry_sand/slope:20"], "late joiner: {out}");
+    out
+}
+
+/// The node's log lines on /rosout as rcl_interfaces/msg/Log (read by a Cyclone reader with
+/// rcl's QoS, joining after the start-up line); `--disable-stdout-logs` leaves stderr empty,
+/// `--disable-rosout-logs` leaves no /rosout writer.
+#[test]
+fn log_lines_go_to_rosout_and_the_switches_turn_each_output_off() {
+    require_cyclonedds();
+    let dir = tempfile::tempdir().unwrap();
+    let dom = common::domain::domain();
+    let d = dom.id;
+    let node = start_node(dir.path(), d, &["--disable-stdout-logs"]);
+    let out = run_peer("rosout", d, "", &[], Duration::from_secs(60), |_| {});
+    assert!(out["ok"].as_bool().unwrap(), "{out}");
+    assert_eq!(out["writers"], 1, "{out}");
+    let logs = out["logs"].as_array().unwrap();
+    let line = |needle: &str| {
+        logs.iter()
+            .find(|l| l["msg"].as_str().unwrap().contains(needle))
+            .unwrap_or_else(|| panic!("no /rosout line with '{needle}': {out}"))
+    };
+    let start = line("on domain");
+    assert_eq!(start["name"], "wheel_reconfig");
+    assert_eq!(start["level"], 20, "INFO");
+    let decision = line("wheel_reconfig r = 0.130 m source 0");
+    assert_eq!(decision["function"], "wheel_reconfig::ros::node");
+    drop(node);
+    let log = std::fs::read_to_string(dir.path().join("node.log")).unwrap();
+    assert!(log.is_empty(), "--disable-stdout-logs: {log}");
+
+    let dir = tempfile::tempdir().unwrap();
+    let _node = start_node(dir.path(), d, &["--disable-rosout-logs"]);
+    let out = run_peer("rosout", d, "", &[], Duration::from_secs(60), |_| {});
+    assert!(out["ok"].as_bool().unwrap(), "{out}");
+    assert_eq!(out["writers"], 0, "{out}");
+    assert_eq!(out["logs"], serde_json::json!([]), "{out}");
+}
+
+/// ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST: the node still talks to a same-host peer (on
+/// loopback); ROS_STATIC_PEERS, which RustDDS cannot honour, is said once at start-up.
+#[test]
+fn localhost_discovery_range_works_and_static_peers_are_warned_about_once() {
+    require_cyclonedds();
+    let dir = tempfile::tempdir().unwrap();
+    let dom = common::domain::domain();
+    let node = start_node_env(
+        dir.path(),
+        dom.id,
+        &[],
+        &[
+            ("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST"),
+            ("ROS_STATIC_PEERS", "192.0.2.77"),
+        ],
+    );
+    let out = run_peer("rosout", dom.id, "", &[], Duration::from_secs(60), |_| {});
+    let log = node.log();
+    assert!(out["ok"].as_bool().unwrap(), "{out}\n{log}");
+    assert_eq!(
+        log.matches("ROS_STATIC_PEERS=192.0.2.77 is ignored")
+            .count(),
+        1,
+        "{log}"
+    );
+    assert!(log.contains("DDS discovery range LOCALHOST"), "{log}");
 }
 
 #[test]
 fn bad_input_is_rejected_counted_and_good_input_still_works() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(2);
+    let dom = common::domain::domain();
+    let d = dom.id;
     let node = start_node(dir.path(), d, &["-p", "diagnostics_period_s:=0.5"]);
     let out = run_peer("badinput", d, "", &[], Duration::from_secs(60), |_| {});
     let log = node.log();
@@ -338,31 +421,19 @@ fn bad_input_is_rejected_counted_and_good_input_still_works() {
 #[ignore]
 fn latency_terrain_to_reconfig() {
     require_cyclonedds();
-    for (latch, swap) in [("true", "0.2"), ("true", "0.0"), ("false", "0.0")] {
-        let dir = tempfile::tempdir().unwrap();
-        let d = domain(7);
-        let _node = start_node(
-            dir.path(),
-            d,
-            &[
-                "-p",
-                "dwell_time_s:=0.0",
-                "-p",
-                &format!("latch_single_sample:={latch}"),
-                "-p",
-                &format!("latch_swap_delay_s:={swap}"),
-            ],
-        );
-        let out = run_peer(
-            "latency",
-            d,
-            "",
-            &[("LATENCY_SAMPLES", "300")],
-            Duration::from_secs(120),
-            |_| {},
-        );
-        println!("latch_single_sample={latch} latch_swap_delay_s={swap}: {out}");
-    }
+    let dir = tempfile::tempdir().unwrap();
+    let dom = common::domain::domain();
+    let d = dom.id;
+    let _node = start_node(dir.path(), d, &["-p", "dwell_time_s:=0.0"]);
+    let out = run_peer(
+        "latency",
+        d,
+        "",
+        &[("LATENCY_SAMPLES", "300")],
+        Duration::from_secs(120),
+        |_| {},
+    );
+    println!("terrain_class -> wheel_reconfig: {out}");
 }
 
 fn rss_kb(pid: u32) -> u64 {
@@ -374,20 +445,15 @@ fn rss_kb(pid: u32) -> u64 {
         .unwrap_or(0)
 }
 
-/// Node resident memory under 100 Hz input (LOAD_SECONDS, default 180; `--ignored`;
-/// `LATCH_SINGLE_SAMPLE=false` to compare without the writer swaps).
+/// Node resident memory under 100 Hz input (LOAD_SECONDS, default 180; `--ignored`).
 #[test]
 #[ignore]
 fn memory_under_100_hz_input() {
     require_cyclonedds();
     let dir = tempfile::tempdir().unwrap();
-    let d = domain(7);
-    let latch = std::env::var("LATCH_SINGLE_SAMPLE").unwrap_or_else(|_| "true".into());
-    let node = start_node(
-        dir.path(),
-        d,
-        &["-p", &format!("latch_single_sample:={latch}")],
-    );
+    let dom = common::domain::domain();
+    let d = dom.id;
+    let node = start_node(dir.path(), d, &[]);
     let secs = std::env::var("LOAD_SECONDS").unwrap_or_else(|_| "180".into());
     let pid = node.0.id();
     let start = std::sync::Arc::new(std::sync::Mutex::new(0u64));
@@ -453,9 +519,10 @@ fn unknown_soil_is_simulated_on_demand_or_falls_back() {
     )
     .unwrap();
     let want_r = table.candidates[cell.winner.unwrap()].radius_m;
-    for (offset, budget, want_source) in [(5u16, "30.0", 1u64), (6, "0.000001", 2)] {
+    for (budget, want_source) in [("30.0", 1u64), ("0.000001", 2)] {
         let dir = tempfile::tempdir().unwrap();
-        let d = domain(offset);
+        let dom = common::domain::domain();
+        let d = dom.id;
         let sh = shipped.to_str().unwrap().to_string();
         let node = start_node(
             dir.path(),

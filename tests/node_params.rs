@@ -158,4 +158,6 @@ fn bad_values_and_domain_ids_are_errors() {
         e.contains("p.yaml:3") && e.contains("hysteresis") && e.contains("from 0 to 0.5"),
         "{e}"
     );
+    let e = fails(&["--ros-args", "--log-level"], None);
+    assert!(e.contains("--log-level"), "{e}");
 }

@@ -96,7 +96,7 @@ fn describe(cfg: &NodeConfig, table: &Table) -> serde_json::Value {
             "wheel_state": qos_name(cfg.wheel_state_qos),
             "pwm_setpoint": qos_name(cfg.pwm_qos),
             "depth": cfg.qos_depth,
-            "wheel_reconfig": "reliable, transient_local, keep_last 1",
+            "wheel_reconfig": crate::ros::interface::WHEEL_RECONFIG.qos.to_string(),
         },
     })
 }
@@ -150,7 +150,12 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         }
         return Ok(());
     }
-    super::output::init_logging();
+    super::output::init_logging(
+        &ros.log_levels,
+        &cfg.node_name,
+        !ros.disable_stdout,
+        !ros.disable_rosout,
+    )?;
     for w in &cfg.warnings {
         tracing::warn!("{w}");
     }

@@ -8,11 +8,14 @@
 //! type names, QoS and our messages' CDR are the same for both. `ros2-client` warns at start
 //! when `ROS_DISTRO` differs from the build.
 
+pub mod clock;
 pub mod dds;
 pub mod names;
+pub mod interface;
 pub mod node;
 pub mod param_services;
 pub mod params;
 pub mod plant_node;
 pub mod qos;
 pub mod record;
+pub mod rosout;

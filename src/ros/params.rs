@@ -66,11 +66,6 @@ pub struct NodeConfig {
     pub wheel_state_qos: InputQos,
     pub pwm_qos: InputQos,
     pub qos_depth: usize,
-    /// Replace the `wheel_reconfig` writer before each publish so that a late joiner gets
-    /// only the last sample (works around RustDDS's transient-local history).
-    pub latch_single_sample: bool,
-    /// 0: new writer before each publish; > 0: publish, then swap writers after this, s.
-    pub latch_swap_delay_s: f64,
     /// ROS `use_sim_time`: follow `/clock` instead of the wall clock.
     pub use_sim_time: bool,
     pub topics: Topics,
@@ -450,14 +445,6 @@ pub const PARAMETERS: &[Param] = &[
        "/diagnostics period, s",
        |c| V::Double(c.diagnostics_period_s),
        |c, v| c.diagnostics_period_s = v.f64()),
-    p!("latch_single_sample", Bool, "true", None, &[], true,
-       "late joiners of wheel_reconfig get only the last command",
-       |c| V::Bool(c.latch_single_sample),
-       |c, v| c.latch_single_sample = v.bool()),
-    p!("latch_swap_delay_s", Double, "0.2", Range::closed(0.0, 60.0), &[], true,
-       "0: a new wheel_reconfig writer before each command; > 0: swap this long after one, s",
-       |c| V::Double(c.latch_swap_delay_s),
-       |c, v| c.latch_swap_delay_s = v.f64()),
     p!("qos.terrain_class", String, "reliable", None, QOS_CHOICES, true,
        "terrain_class subscription: reliable (keep-last qos.depth) or sensor_data (best effort, 5)",
        |c| V::String(qos_name(c.terrain_qos).into()),
@@ -511,8 +498,6 @@ impl NodeConfig {
             wheel_state_qos: InputQos::Reliable,
             pwm_qos: InputQos::Reliable,
             qos_depth: 10,
-            latch_single_sample: true,
-            latch_swap_delay_s: 0.2,
             use_sim_time: false,
             topics: Topics {
                 terrain_class: "/terrain_class".into(),

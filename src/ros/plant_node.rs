@@ -8,11 +8,9 @@
 //! simulated time.
 
 use std::path::{Path, PathBuf};
-use std::pin::pin;
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 use anyhow::{anyhow, Context as _};
-use futures::StreamExt;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use ros2_client::Publisher;
@@ -20,7 +18,7 @@ use serde::Serialize;
 
 use super::names::NodeNames;
 use super::params::{self, InputQos, RosArgs};
-use super::{dds, qos};
+use super::{dds, interface, qos};
 use crate::error::{Error, Result};
 use crate::msgs::{
     check_lengths, Clock, Header, PwmSetpoint, RosMessage, TerrainClass, Time, Validate,
@@ -113,11 +111,11 @@ impl PlantNodeConfig {
         let names = NodeNames::new(ros, "wheel_plant")?;
         Ok(PlantNodeConfig {
             topics: PlantTopics {
-                wheel_state: names.topic("wheel_state")?,
-                terrain_class: names.topic("terrain_class")?,
-                wheel_reconfig: names.topic("wheel_reconfig")?,
-                pwm_setpoint: names.topic("pwm_setpoint")?,
-                clock: names.topic("/clock")?,
+                wheel_state: names.topic(interface::WHEEL_STATE.name)?,
+                terrain_class: names.topic(interface::TERRAIN_CLASS.name)?,
+                wheel_reconfig: names.topic(interface::WHEEL_RECONFIG.name)?,
+                pwm_setpoint: names.topic(interface::PWM_SETPOINT.name)?,
+                clock: names.topic(interface::CLOCK.name)?,
             },
             node_name: names.node_name,
             namespace: names.namespace,
@@ -564,8 +562,12 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     let mut sigterm = signal(SignalKind::terminate()).context("SIGTERM handler")?;
     // The participant lives as long as this scope.
     let (_context, mut node) = dds::participant(cfg.domain_id, &cfg.namespace, &cfg.node_name)?;
+    super::rosout::start(
+        &mut node,
+        &params::resolve(&cfg.namespace, &cfg.node_name, &cfg.node_name),
+    )?;
     let t = &cfg.topics;
-    let reliable = qos::ros_default(10);
+    let reliable = interface::WHEEL_STATE.qos.to_dds();
     let state_topic = dds::topic::<WheelState>(&node, &t.wheel_state, &reliable)?;
     let terrain_topic = dds::topic::<TerrainClass>(&node, &t.terrain_class, &reliable)?;
     let reconfig_topic = dds::topic::<WheelReconfig>(&node, &t.wheel_reconfig, &qos::latched())?;
@@ -592,12 +594,6 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     let pwm_sub = node
         .create_subscription::<PwmSetpoint>(&pwm_topic, Some(pwm_qos))
         .map_err(|e| anyhow!("subscribing {}: {e:?}", t.pwm_setpoint))?;
-    let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
-    let spin_task = tokio::spawn(async move {
-        if let Err(e) = spinner.spin().await {
-            tracing::warn!("spinner stopped: {e:?}");
-        }
-    });
     tracing::info!(
         "plant on domain {}: course {} at {}x real time; {} → {}, {}",
         cfg.domain_id,
@@ -607,8 +603,6 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
         t.wheel_state,
         t.terrain_class
     );
-    let mut reconfig_stream = pin!(reconfig_sub.async_stream());
-    let mut pwm_stream = pin!(pwm_sub.async_stream());
     let mut tick = tokio::time::interval(Duration::from_millis(10));
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let state_every = 1.0 / cfg.wheel_state_rate_hz;
@@ -621,21 +615,19 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     let stopped_by: String;
     loop {
         tokio::select! {
-            r = reconfig_stream.next() => match r {
-                Some(Ok((m, _))) => hil.on_reconfig(&m),
-                Some(Err(e)) => {
+            r = dds::next(&reconfig_sub) => match r {
+                Ok((m, _)) => hil.on_reconfig(&m),
+                Err(e) => {
                     hil.counters.malformed += 1;
                     hil.reject(format!("{}: undecodable message: {e}", t.wheel_reconfig));
                 }
-                None => { stopped_by = "subscription closed".into(); break; }
             },
-            r = pwm_stream.next() => match r {
-                Some(Ok((m, _))) => hil.on_pwm(&m),
-                Some(Err(e)) => {
+            r = dds::next(&pwm_sub) => match r {
+                Ok((m, _)) => hil.on_pwm(&m),
+                Err(e) => {
                     hil.counters.malformed += 1;
                     hil.reject(format!("{}: undecodable message: {e}", t.pwm_setpoint));
                 }
-                None => { stopped_by = "subscription closed".into(); break; }
             },
             _ = tick.tick() => {
                 // Simulated time due now; at most 1 s of simulation per tick (then it lags).
@@ -679,8 +671,6 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
                 }
                 if let Some(e) = failed {
                     eprintln!("{}", hil.status_line());
-                    node.stop_spinner();
-                    spin_task.abort();
                     return Err(anyhow!("plant stopped: {e}"));
                 }
                 if last_status.elapsed().as_secs_f64() >= cfg.status_period_s {
@@ -699,7 +689,6 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
     eprintln!("{}", hil.status_line());
     // Let reliable delivery of the last samples finish.
     tokio::time::sleep(Duration::from_millis(200)).await;
-    node.stop_spinner();
-    spin_task.abort();
+    super::rosout::stop();
     Ok(hil.report(started.elapsed().as_secs_f64(), &stopped_by))
 }

@@ -6,15 +6,15 @@ use std::path::PathBuf;
 use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 use anyhow::{anyhow, Context as _};
-use futures::StreamExt;
 use ros2_client::{Name, Node};
 use serde::Serialize;
 use tokio::sync::mpsc;
 
+use super::dds;
+use super::interface::{self, Qos, TopicSpec};
 use super::names::NodeNames;
 use super::params::RosArgs;
-use super::{dds, qos};
-use crate::bag::{BagWriter, QosProfile, WriterOptions};
+use crate::bag::{BagWriter, WriterOptions};
 use crate::error::{Error, Result};
 use crate::msgs::{
     encode_payload, Clock, DiagnosticArray, PwmSetpoint, RosMessage, TerrainClass, WheelReconfig,
@@ -53,17 +53,24 @@ impl Kind {
         }
     }
 
+    /// The topic's declaration.
+    pub fn spec(self) -> TopicSpec {
+        match self {
+            Kind::TerrainClass => interface::TERRAIN_CLASS,
+            Kind::WheelState => interface::WHEEL_STATE,
+            Kind::WheelReconfig => interface::WHEEL_RECONFIG,
+            Kind::PwmSetpoint => interface::PWM_SETPOINT,
+            Kind::Diagnostics => interface::DIAGNOSTICS,
+            Kind::Clock => interface::CLOCK,
+        }
+    }
+
     /// The type a topic name implies (its last component), if any.
     fn from_topic(name: &str) -> Option<Kind> {
-        match name.rsplit('/').next().unwrap_or(name) {
-            "terrain_class" => Some(Kind::TerrainClass),
-            "wheel_state" => Some(Kind::WheelState),
-            "wheel_reconfig" => Some(Kind::WheelReconfig),
-            "pwm_setpoint" => Some(Kind::PwmSetpoint),
-            "diagnostics" => Some(Kind::Diagnostics),
-            "clock" => Some(Kind::Clock),
-            _ => None,
-        }
+        let last = |n: &str| n.rsplit('/').next().unwrap_or(n).to_string();
+        Kind::ALL
+            .into_iter()
+            .find(|k| last(k.spec().name) == last(name))
     }
 
     /// `pkg/msg/Type` or just `Type`.
@@ -76,12 +83,12 @@ impl Kind {
 
 /// The topics recorded when none are given (relative ones resolve in the namespace).
 pub const DEFAULT_TOPICS: [&str; 6] = [
-    "terrain_class",
-    "wheel_state",
-    "wheel_reconfig",
-    "pwm_setpoint",
-    "/diagnostics",
-    "/clock",
+    interface::TOPICS[0].name,
+    interface::TOPICS[1].name,
+    interface::TOPICS[2].name,
+    interface::TOPICS[3].name,
+    interface::TOPICS[4].name,
+    interface::TOPICS[5].name,
 ];
 
 /// What to record.
@@ -205,8 +212,8 @@ fn subscribe<M: RosMessage + 'static>(
     let name = name.to_string();
     // ros2-client's streams are not Send: each runs on the recorder's LocalSet.
     tokio::task::spawn_local(async move {
-        let mut stream = std::pin::pin!(sub.async_stream());
-        while let Some(r) = stream.next().await {
+        loop {
+            let r = dds::next(&sub).await;
             let at = now_ns();
             let payload = match r {
                 Ok((m, _)) => encode_payload(&m).map_err(|e| format!("{name}: {e}")),
@@ -235,19 +242,24 @@ async fn serve(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
         .with_context(|| format!("creating bag {}", cfg.out.display()))?;
     // The participant lives as long as this scope.
     let (_context, mut node) = dds::participant(cfg.domain_id, &cfg.namespace, &cfg.node_name)?;
+    super::rosout::start(
+        &mut node,
+        &crate::ros::params::resolve(&cfg.namespace, &cfg.node_name, &cfg.node_name),
+    )?;
     let (tx, mut rx) = mpsc::channel::<Received>(4096);
     let mut ids = Vec::new();
     for (i, (name, kind)) in cfg.topics.iter().enumerate() {
         let latched = *kind == Kind::WheelReconfig;
-        let (dds_qos, bag_qos) = if latched {
-            (qos::latched(), QosProfile::latched(1))
+        // Readers that miss nothing a publisher offers (a reliable reader would ignore a
+        // best-effort writer), recorded with the profile they subscribed with.
+        let q = if latched {
+            kind.spec().qos
         } else if cfg.best_effort {
-            let mut q = QosProfile::reliable(5);
-            q.reliability = 2;
-            (qos::sensor_data(), q)
+            Qos::sensor_data()
         } else {
-            (qos::ros_default(10), QosProfile::reliable(10))
+            Qos::reliable(10)
         };
+        let (dds_qos, bag_qos) = (q.to_dds(), q.to_bag());
         let tx = tx.clone();
         let id = match kind {
             Kind::TerrainClass => {
@@ -279,12 +291,6 @@ async fn serve(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
         ids.push(id);
     }
     drop(tx);
-    let spinner = node.spinner().map_err(|e| anyhow!("node spinner: {e:?}"))?;
-    let spin_task = tokio::spawn(async move {
-        if let Err(e) = spinner.spin().await {
-            tracing::warn!("spinner stopped: {e:?}");
-        }
-    });
     let topics: Vec<&str> = cfg.topics.iter().map(|t| t.0.as_str()).collect();
     tracing::info!(
         "recording {} on domain {} into {}",
@@ -319,8 +325,8 @@ async fn serve(cfg: RecordConfig) -> anyhow::Result<RecordReport> {
             _ = sigterm.recv() => break "SIGTERM",
         }
     };
-    node.stop_spinner();
-    spin_task.abort();
+    super::rosout::stop();
+    drop(node);
     let out = writer
         .finish()
         .with_context(|| format!("finishing {}", cfg.out.display()))?;

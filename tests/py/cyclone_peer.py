@@ -132,6 +132,18 @@ class DiagnosticArray(IdlStruct, typename="diagnostic_msgs::msg::dds_::Diagnosti
 
 @dataclass
 @annotate.final
+class Log(IdlStruct, typename="rcl_interfaces::msg::dds_::Log_"):
+    stamp: Time = field(default_factory=Time)
+    level: uint8 = 0
+    name: str = ""
+    msg: str = ""
+    file: str = ""
+    function: str = ""
+    line: uint32 = 0
+
+
+@dataclass
+@annotate.final
 class Garbage(IdlStruct, typename="wheel_reconfig_msgs::msg::dds_::TerrainClass_"):
     """Same type name as TerrainClass, different layout: its bytes are malformed CDR."""
     junk: uint32 = 0xFFFFFFF0
@@ -217,7 +229,7 @@ class Peer:
 
 
 def reconfig_dict(s):
-    return {"terrain_key": s.terrain_key, "source": int(s.source), "radius_m": list(s.radius_m),
+    return {"stamp": [s.header.stamp.sec, s.header.stamp.nanosec], "terrain_key": s.terrain_key, "source": int(s.source), "radius_m": list(s.radius_m),
             "width_m": list(s.width_m), "name": list(s.name), "expected_slip": s.expected_slip,
             "expected_power_w": s.expected_power_w, "expected_egp_pa": s.expected_egp_pa,
             "reason": s.reason}
@@ -247,9 +259,23 @@ def interop(p):
 
 
 def latejoin(p, domain):
+    """Three commands with or without a live reader, then a new participant's reader.
+
+    The live reader must see the node's writer before any input (the writer exists from the
+    node's start) and get each command once; the late reader, joining LATE_WAIT seconds
+    after the last command, exactly the last one."""
+    matched_first = None
+    if p.reconfig_r is not None:
+        end = time.time() + 20.0
+        while time.time() < end and not p.reconfig_r.get_matched_publications():
+            time.sleep(0.02)
+        matched_first = len(p.reconfig_r.get_matched_publications())
     ok = [p.drive_until("dry_sand/flat"), p.drive_until("dry_sand/slope:10", slope=10.0),
           p.drive_until("dry_sand/slope:20", slope=20.0)]
-    time.sleep(1.0)
+    end = time.time() + float(os.environ.get("LATE_WAIT", "7.0"))
+    while time.time() < end:
+        p.poll()
+        time.sleep(0.05)
     late_dp = DomainParticipant(domain)
     # Depth 10 on the reader, so that whatever the writer sends is seen (a depth-1 reader
     # would hide extra samples by keeping only the newest).
@@ -262,8 +288,9 @@ def latejoin(p, domain):
         for s in r.take(N=100):
             if isinstance(s, WheelReconfig):
                 late.append(s.terrain_key)
+        p.poll()
         time.sleep(0.02)
-    return {"ok": ok, "live": [x["terrain_key"] for x in p.reconfigs], "late": late}
+    return {"ok": ok, "matched_before_first": matched_first, "live": p.reconfigs, "late": late}
 
 
 def badinput(p, domain):
@@ -388,6 +415,28 @@ def ondemand(p):
     return {"reconfigs": p.reconfigs, "diagnostics": p.diags[-1] if p.diags else {}}
 
 
+def rosout(p):
+    """Reads /rosout as rcl's subscribers do (reliable, transient-local, depth 1000) while
+    driving one decision; reports the lines and how many /rosout writers matched."""
+    qos = Qos(Policy.Reliability.Reliable(duration(seconds=1)), Policy.Durability.TransientLocal,
+              Policy.History.KeepLast(1000), XCDR1)
+    r = DataReader(p.dp, Topic(p.dp, "rt/rosout", Log), qos=qos)
+    logs = []
+
+    def take():
+        for s in r.take(N=100):
+            if isinstance(s, Log):
+                logs.append({"level": int(s.level), "name": s.name, "msg": s.msg,
+                             "function": s.function})
+    ok = p.drive_until("dry_sand/flat")
+    end = time.time() + 3.0
+    while time.time() < end and not any("wheel_reconfig r = " in x["msg"] for x in logs):
+        take()
+        time.sleep(0.05)
+    take()
+    return {"ok": ok, "logs": logs, "writers": len(r.get_matched_publications())}
+
+
 def main():
     mode, domain = sys.argv[1], int(sys.argv[2])
     ns = sys.argv[3] if len(sys.argv) > 3 else ""
@@ -400,6 +449,8 @@ def main():
         out = badinput(p, domain)
     elif mode == "latency":
         out = latency(p, int(os.environ.get("LATENCY_SAMPLES", "200")))
+    elif mode == "rosout":
+        out = rosout(p)
     elif mode == "ondemand":
         out = ondemand(p)
     elif mode == "load":
