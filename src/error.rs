@@ -6,7 +6,7 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// A numeric parameter is NaN, infinite or outside its physical range. Errors that are
-    /// not about a number carry NaN as `value` and print without it.
+    /// not about a number carry NaN as `value` and print without it ([`invalid_text`]).
     #[error("{}", invalid_text(what, *value, reason))]
     InvalidParameter {
         what: String,
@@ -44,10 +44,11 @@ pub enum Error {
     Cancelled(String),
 }
 
-/// "what = value: reason", the value short (1e308, not 309 digits); without "= value" when
-/// the value is NaN (the error is not about a number, or the reason says it must be finite).
+/// "what = value: reason", the value short (1e308, not 309 digits). NaN also stands for "no
+/// number" in errors about text (a malformed `key=value`, a bad name): printed only when the
+/// reason is a numeric check (it then says the value must be finite).
 fn invalid_text(what: &str, value: f64, reason: &str) -> String {
-    if value.is_nan() {
+    if value.is_nan() && !reason.contains("finite") {
         format!("{what}: {reason}")
     } else {
         format!("{what} = {}: {reason}", short_number(value))

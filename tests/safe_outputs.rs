@@ -123,12 +123,13 @@ fn a_fifo_output_is_written_through_not_replaced() {
         fifo.as_os_str(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let bytes = reader.join().unwrap();
-    assert!(bytes.starts_with(b"\x89MCAP0\r\n") && bytes.ends_with(b"\x89MCAP0\r\n"));
+    // Checked before joining: a replaced FIFO would leave the reader waiting.
     assert!(
         std::fs::metadata(&fifo).unwrap().file_type().is_fifo(),
         "still a FIFO"
     );
+    let bytes = reader.join().unwrap();
+    assert!(bytes.starts_with(b"\x89MCAP0\r\n") && bytes.ends_with(b"\x89MCAP0\r\n"));
     let left: Vec<_> = std::fs::read_dir(dir.path())
         .unwrap()
         .flatten()
