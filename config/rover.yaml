@@ -20,7 +20,12 @@ gravity_mps2: 3.711              # Mars (appendix)
 wheel_spin_inertia_kgm2: 0.0225  # 1/2 m r^2 of a 2 kg wheel at r = 0.15 m; constant when reshaping
 contact:
   damping_n_s_per_m: 1500.0      # plastic soil: normal damping, no pull-down (about critical)
-  rest_speed_mps: 0.005          # below this speed shear fades to the static patch of (4.5)
+  rest_speed_mps: 0.005          # below this speed the rolling shear fades to the rest shear
+  shear_damping_n_s_per_m: 300.0 # soil damping along the ground at rest (about critical)
+joints:                          # bogie stops (rocker and chassis are one body in this model)
+  bogie_deg: [-30.0, 30.0]       # relative to the rocker, nose-up positive
+  stop_stiffness_nm_per_rad: 5000.0
+  stop_damping_nm_s_per_rad: 100.0
 motor:                           # at the wheel shaft
   voltage_v: 24.0
   stall_torque_nm: 30.0

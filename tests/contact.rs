@@ -45,10 +45,17 @@ fn sigma(soil: &Soil, w: &Wheel, a: &ContactAngles, t: f64) -> f64 {
     w.radius_m.powf(soil.n) * (soil.kc / w.width_m + soil.kphi) * base.powf(soil.n)
 }
 
-/// Independent (4.11) with the Janosi minus sign restored.
+/// Independent (4.11) with the Janosi minus sign restored. Shear displacement: Wong & Reece
+/// for driving (s ≥ 0, including s > 1 when the wheel slides back while spinning forward),
+/// Wong's braked wheel with skid i_s = −s for s < 0: j = r[(1 − i_s)(θf − θ) − (sin θf − sin θ)].
 fn tau(soil: &Soil, w: &Wheel, a: &ContactAngles, s: f64, t: f64) -> f64 {
     let tf = a.entry_rad;
-    let j = w.radius_m * (tf - t - (1.0 - s) * (tf.sin() - t.sin()));
+    let j = if s >= 0.0 {
+        w.radius_m * (tf - t - (1.0 - s) * (tf.sin() - t.sin()))
+    } else {
+        let skid = -s;
+        w.radius_m * ((1.0 - skid) * (tf - t) - (tf.sin() - t.sin()))
+    };
     let lim = soil.cohesion_pa + sigma(soil, w, a, t) * soil.friction_angle_deg.to_radians().tan();
     lim * (1.0 - (-j.abs() / soil.shear_modulus_m).exp()) * j.signum()
 }
@@ -140,7 +147,7 @@ fn rigid_forces_match_independent_high_resolution_integration() {
     for soil in soils() {
         let bound = gl_bound(soil.n);
         for entry_deg in [5.0, 15.0, 30.0] {
-            for s in [-0.4, 0.0, 0.3, 0.9] {
+            for s in [-1.5, -0.9, -0.4, 0.0, 0.3, 0.9, 1.25] {
                 let a = ContactAngles::from_entry(&soil, f64::to_radians(entry_deg), s);
                 let f = rigid_forces(&soil, &w, a, s);
                 let [fx, fz, t] = reference_forces(&soil, &w, &a, s);
@@ -343,7 +350,7 @@ fn impossible_load_is_an_error_not_a_panic() {
         .to_string();
     assert!(e.contains("cannot carry"), "{e}");
     assert!(rigid_equilibrium(&soil, &w, f64::NAN, 0.2).is_err());
-    assert!(rigid_equilibrium(&soil, &w, 100.0, 1.5).is_err());
+    assert!(rigid_equilibrium(&soil, &w, 100.0, 2.5).is_err());
     assert!(static_contact_angle(&soil, &w, -1.0).is_err());
 }
 
@@ -363,4 +370,74 @@ fn tiny_loads_are_solved_below_the_first_bracket() {
     }
     let eq = rigid_equilibrium(&soil, &w, 1e-7, 0.3).unwrap();
     assert!(eq.angles.entry_rad < 1e-3, "{eq:?}");
+}
+
+/// Braking (defect: the driving form of j with the braking slip underestimated the braking
+/// pull): a locked wheel's shear displacement at the rear of the patch is the distance the
+/// soil slid under it, r(sin θf − sin θr), and the braking pull at equilibrium matches an
+/// independent Simpson integration of Wong's braked-wheel form, solved for the load by
+/// bisection.
+#[test]
+fn braking_pull_follows_the_skid_form_at_equilibrium() {
+    let w = wheel();
+    for name in ["dry_sand", "mars_simulant"] {
+        let soil = Soil::builtin(name).unwrap();
+        for s in [-0.2, -0.5, -0.9] {
+            let load = 100.0;
+            let eq = rigid_equilibrium(&soil, &w, load, s).unwrap();
+            let (mut lo, mut hi) = (1e-3, 1.2);
+            for _ in 0..80 {
+                let mid = 0.5 * (lo + hi);
+                let a = ContactAngles::from_entry(&soil, mid, s);
+                if reference_forces(&soil, &w, &a, s)[1] > load {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            let a = ContactAngles::from_entry(&soil, 0.5 * (lo + hi), s);
+            let [fx, _, t] = reference_forces(&soil, &w, &a, s);
+            let err = (eq.forces.drawbar_pull_n - fx).abs() / fx.abs();
+            assert!(
+                err < 2e-3,
+                "{name} s = {s}: drawbar pull {} vs independent {fx} (rel. {err:e})",
+                eq.forces.drawbar_pull_n
+            );
+            assert!((eq.forces.torque_nm - t).abs() < 2e-3 * t.abs());
+        }
+    }
+    // Locked wheel: τ at the exit angle follows j = −r(sin θf − sin θr).
+    let soil = Soil::builtin("dry_sand").unwrap();
+    let a = ContactAngles::from_entry(&soil, 0.4, -1.0);
+    let slid = w.radius_m * (a.entry_rad.sin() - a.exit_rad.sin());
+    let t = a.exit_rad + 1e-9;
+    let sigma_r = sigma(&soil, &w, &a, t);
+    let lim = soil.cohesion_pa + sigma_r * soil.friction_angle_deg.to_radians().tan();
+    let want = -lim * (1.0 - (-slid / soil.shear_modulus_m).exp());
+    let got = shear_stress(&soil, &w, a, -1.0, t);
+    assert!((got - want).abs() < 1e-6 * lim, "{got} vs {want}");
+}
+
+/// A wheel spinning forward while it slides back (slip above 1) keeps building shear: on
+/// sandy loam its pull at slip 1.25 exceeds the one at slip 1 and the tan 21° = 0.384 of the
+/// load that a 21° grade needs (the clamp at 1 had capped it below).
+#[test]
+fn slip_above_one_builds_more_pull_than_full_slip() {
+    let w = wheel();
+    let soil = Soil::builtin("sandy_loam").unwrap();
+    let load = 71.0;
+    let at = |s: f64| {
+        rigid_equilibrium(&soil, &w, load, s)
+            .unwrap()
+            .forces
+            .drawbar_pull_n
+            / load
+    };
+    let (one, more) = (at(1.0), at(1.25));
+    assert!(more > one, "{more} vs {one}");
+    assert!(
+        more > 21f64.to_radians().tan(),
+        "DP/N at slip 1.25 = {more}"
+    );
+    assert!(one < 21f64.to_radians().tan(), "DP/N at slip 1 = {one}");
 }

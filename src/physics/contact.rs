@@ -95,7 +95,11 @@ pub fn max_stress_angle(soil: &Soil, entry_rad: f64, slip: f64) -> f64 {
 }
 
 /// Slip ratio (4.1) from the wheel-centre speed `v` along the local tangent and the rim
-/// speed `r·ω`; zero when both are (nearly) at rest, clamped to [−1, 1].
+/// speed `r·ω`; zero when both are (nearly) at rest.
+///
+/// Driving (|rω| ≥ |v|): s = 1 − v/(rω), in [0, 2]; above 1 the rim spins forward while the
+/// wheel slides back (v < 0), and its shear keeps building. Braking (|v| > |rω|): s is minus
+/// the skid i_s = 1 − rω/v (Wong), in (−2, 0); below −1 the rim turns against the travel.
 pub fn slip_ratio(rim_speed_mps: f64, ground_speed_mps: f64) -> f64 {
     const REST: f64 = 1e-9;
     let (rw, v) = (rim_speed_mps, ground_speed_mps);
@@ -108,11 +112,14 @@ pub fn slip_ratio(rim_speed_mps: f64, ground_speed_mps: f64) -> f64 {
         (rw - v) / v
     };
     if s.is_finite() {
-        s.clamp(-1.0, 1.0)
+        s.clamp(-SLIP_LIMIT, SLIP_LIMIT)
     } else {
         0.0
     }
 }
+
+/// Kinematic bound of [`slip_ratio`]: |s| ≤ 2.
+pub const SLIP_LIMIT: f64 = 2.0;
 
 /// Per-evaluation constants of the stress model.
 pub(crate) struct StressModel {
@@ -125,7 +132,9 @@ pub(crate) struct StressModel {
     tan_phi: f64,
     r_over_k: f64,
     shear_modulus_m: f64,
-    slip: f64,
+    /// Shear displacement j/r = arc·(θf − θ) − chord·(sin θf − sin θ) (see [`StressModel::tau`]).
+    arc: f64,
+    chord: f64,
     a: ContactAngles,
 }
 
@@ -151,7 +160,8 @@ impl StressModel {
             tan_phi: soil.friction_angle_rad().tan(),
             r_over_k: radius_m / soil.shear_modulus_m,
             shear_modulus_m: soil.shear_modulus_m,
-            slip,
+            arc: if slip < 0.0 { 1.0 + slip } else { 1.0 },
+            chord: if slip < 0.0 { 1.0 } else { 1.0 - slip },
             a,
         }
     }
@@ -206,6 +216,13 @@ impl StressModel {
     /// Shear stress τ(θ) (4.11) with the Janosi exponent's minus sign restored (SPEC §2.1).
     /// For negative shear displacement (braking) the same law acts in reverse, bounded by the
     /// Mohr–Coulomb limit.
+    ///
+    /// Shear displacement: driving (s ≥ 0), j = r[(θf − θ) − (1 − s)(sin θf − sin θ)] (4.11,
+    /// Wong & Reece 1967), where the soil passes the rim at the wheel's spin rate; braking
+    /// (s < 0, skid i_s = −s), j = r[(1 − i_s)(θf − θ) − (sin θf − sin θ)] (Wong, *Theory of
+    /// Ground Vehicles*, braked wheel), where it passes at the ground speed. Both are
+    /// r(θf − θ − sin θf + sin θ) at s = 0; the braking form makes a locked wheel's shear the
+    /// distance it slid (docs/contact_regimes.md).
     #[inline]
     fn tau(&self, theta: f64, sin_t: f64, sigma: f64) -> f64 {
         self.tau_with(theta, sin_t, sigma, self.r_over_k)
@@ -219,7 +236,7 @@ impl StressModel {
 
     #[inline]
     fn tau_with(&self, theta: f64, sin_t: f64, sigma: f64, r_over_k: f64) -> f64 {
-        let j = self.a.entry_rad - theta - (1.0 - self.slip) * (self.sin_f - sin_t);
+        let j = self.arc * (self.a.entry_rad - theta) - self.chord * (self.sin_f - sin_t);
         let limit = self.c + sigma * self.tan_phi;
         limit * (1.0 - (-r_over_k * j.abs()).exp()).copysign(j)
     }
@@ -332,7 +349,7 @@ pub fn equilibrium_with(
     forces: impl Fn(f64) -> (ContactAngles, WheelForces),
 ) -> Result<Equilibrium> {
     positive("wheel load_n", load_n)?;
-    in_range("slip", slip, -1.0, 1.0)?;
+    in_range("slip", slip, -SLIP_LIMIT, SLIP_LIMIT)?;
     let (entry, (angles, f)) = solve_angle_with(load_n, "equilibrium entry angle", |t| {
         let (a, f) = forces(t);
         Ok((f.vertical_n, (a, f)))

@@ -32,6 +32,7 @@ use serde::Serialize;
 
 use super::contact::{
     rigid_equilibrium, rigid_forces, ContactAngles, Equilibrium, StressModel, Wheel, WheelForces,
+    SLIP_LIMIT,
 };
 use super::quadrature;
 use super::soil::Soil;
@@ -219,7 +220,7 @@ pub fn elastic_equilibrium(
 ) -> Result<Equilibrium> {
     positive("rim stiffness_pa_per_m", stiffness_pa_per_m)?;
     positive("wheel load_n", load_n)?;
-    in_range("slip", slip, -1.0, 1.0)?;
+    in_range("slip", slip, -SLIP_LIMIT, SLIP_LIMIT)?;
     let (entry, (angles, c)) =
         super::contact::solve_angle_with(load_n, "elastic equilibrium entry angle", |t| {
             let a = ContactAngles::from_entry(soil, t, slip);

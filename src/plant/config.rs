@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 use super::actuator::ActuatorConfig;
-use super::dynamics::ContactParams;
+use super::dynamics::{ContactParams, JointLimits};
 use super::geometry::{Geometry, Masses};
 use super::terrain::line_of_nth;
 use crate::error::{positive, Error, Result};
@@ -24,6 +24,9 @@ pub struct RoverConfig {
     /// Spin inertia of one wheel about its axle, kg·m² (held constant when it reshapes).
     pub wheel_spin_inertia_kgm2: f64,
     pub contact: ContactParams,
+    /// Bogie stops (the built-in ones when absent).
+    #[serde(default)]
+    pub joints: JointLimits,
     pub motor: Motor,
     pub actuator: ActuatorConfig,
 }
@@ -71,6 +74,21 @@ impl RoverConfig {
         positive("wheel_spin_inertia_kgm2", self.wheel_spin_inertia_kgm2)?;
         crate::error::non_negative("contact.damping_n_s_per_m", self.contact.damping_n_s_per_m)?;
         positive("contact.rest_speed_mps", self.contact.rest_speed_mps)?;
+        crate::error::non_negative(
+            "contact.shear_damping_n_s_per_m",
+            self.contact.shear_damping_n_s_per_m,
+        )?;
+        let [lo, hi] = self.joints.bogie_deg;
+        crate::error::in_range("joints.bogie_deg", lo, -90.0, 0.0)?;
+        crate::error::in_range("joints.bogie_deg", hi, 0.0, 90.0)?;
+        positive(
+            "joints.stop_stiffness_nm_per_rad",
+            self.joints.stop_stiffness_nm_per_rad,
+        )?;
+        crate::error::non_negative(
+            "joints.stop_damping_nm_s_per_rad",
+            self.joints.stop_damping_nm_s_per_rad,
+        )?;
         self.motor.validate()?;
         self.actuator.validate()?;
         let r_max = self.actuator.radius_max_m;

@@ -38,6 +38,14 @@ pub struct ContactParams {
     /// Speed scale below which shear (traction, rolling resistance, soil torque) fades out
     /// and the contact tends to the symmetric static patch of (4.5), m/s.
     pub rest_speed_mps: f64,
+    /// Tangential damping of the soil under a wheel at rest, in parallel with the Janosi
+    /// shear spring of the patch (docs/contact_regimes.md), N·s/m per wheel.
+    #[serde(default = "default_shear_damping")]
+    pub shear_damping_n_s_per_m: f64,
+}
+
+fn default_shear_damping() -> f64 {
+    ContactParams::default().shear_damping_n_s_per_m
 }
 
 impl Default for ContactParams {
@@ -45,7 +53,60 @@ impl Default for ContactParams {
         ContactParams {
             damping_n_s_per_m: 1500.0,
             rest_speed_mps: 0.005,
+            shear_damping_n_s_per_m: 300.0,
         }
+    }
+}
+
+/// Mechanical stops of the bogie joint (config `joints:`): beyond a limit a stiff, damped
+/// spring acts on the bogie angle. In this one-side model the rocker and the chassis are one
+/// body (the rocker's own joint is the differential to the other side), so only the bogie has
+/// a joint to stop.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointLimits {
+    /// Bogie angle relative to the rocker, lower and upper stop, degrees.
+    pub bogie_deg: [f64; 2],
+    /// Stop stiffness, N·m/rad.
+    pub stop_stiffness_nm_per_rad: f64,
+    /// Stop damping while in the stop, N·m·s/rad.
+    pub stop_damping_nm_s_per_rad: f64,
+}
+
+impl Default for JointLimits {
+    fn default() -> Self {
+        JointLimits {
+            bogie_deg: [-30.0, 30.0],
+            stop_stiffness_nm_per_rad: 5000.0,
+            stop_damping_nm_s_per_rad: 100.0,
+        }
+    }
+}
+
+impl JointLimits {
+    /// Stop torque on the bogie angle and its slopes −∂τ/∂q, −∂τ/∂q̇ (zero inside the limits).
+    fn stop(&self, angle: f64, rate: f64) -> (f64, f64, f64) {
+        let (lo, hi) = (
+            self.bogie_deg[0].to_radians(),
+            self.bogie_deg[1].to_radians(),
+        );
+        let over = if angle > hi {
+            angle - hi
+        } else if angle < lo {
+            angle - lo
+        } else {
+            return (0.0, 0.0, 0.0);
+        };
+        let (k, c) = (
+            self.stop_stiffness_nm_per_rad,
+            self.stop_damping_nm_s_per_rad,
+        );
+        let tau = -k * over - c * rate;
+        // The stop pushes, never pulls.
+        if tau * over > 0.0 {
+            return (0.0, 0.0, 0.0);
+        }
+        (tau, k, c)
     }
 }
 
@@ -56,6 +117,9 @@ pub struct DynState {
     pub qd: [f64; 4],
     /// Wheel spin, rad/s (positive rolling forward).
     pub omega: [f64; 3],
+    /// Shear displacement of each wheel's contact patch while (nearly) at rest, m: the
+    /// Janosi j of a soil that the wheel has pushed forward (positive) without rolling.
+    pub shear_m: [f64; 3],
 }
 
 /// One wheel's contact in one step.
@@ -103,6 +167,11 @@ struct ContactJac {
     d_dv: [f64; 3],
     d_dw: [f64; 3],
     damping: f64,
+    /// Arc length of the static patch, m (relaxation length of the rest shear).
+    patch_m: f64,
+    /// Rest shear in this step: weight 1 − μ, force at the step's start, its implicit slope
+    /// ∂F/∂w and its Mohr–Coulomb capacity.
+    rest: [f64; 4],
 }
 
 /// A wheel's cached slip derivative ∂(F_t, F_n, T)/∂s of the rolling model, refreshed when
@@ -141,6 +210,9 @@ pub struct Dynamics {
     pub wheel_inertia: f64,
     pub contact: ContactParams,
     pub motor: Motor,
+    pub joints: JointLimits,
+    /// Settling before t = 0: rest regime only (no rolling shear).
+    pub settling: bool,
 }
 
 /// Kinematic snapshot: world positions and velocities of the points that matter.
@@ -217,7 +289,7 @@ fn smoothstep(x: f64) -> (f64, f64) {
 /// Slip (4.1) via `contact::slip_ratio` and its partial derivatives in rim and ground speed.
 fn slip_and_partials(rim: f64, v: f64) -> (f64, f64, f64) {
     let s = contact::slip_ratio(rim, v);
-    if s.abs() >= 1.0 || (rim.abs() < 1e-9 && v.abs() < 1e-9) {
+    if s.abs() >= contact::SLIP_LIMIT || (rim.abs() < 1e-9 && v.abs() < 1e-9) {
         return (s, 0.0, 0.0);
     }
     if rim.abs() >= v.abs() {
@@ -234,6 +306,7 @@ impl Dynamics {
         wheel_inertia: f64,
         contact: ContactParams,
         motor: Motor,
+        joints: JointLimits,
     ) -> Dynamics {
         let b = Vector2::from(mm.bogie_pivot_m);
         let v = |p: [f64; 2]| Vector2::from(p) - b;
@@ -247,6 +320,8 @@ impl Dynamics {
             wheel_inertia,
             contact,
             motor,
+            joints,
+            settling: false,
         }
     }
 
@@ -291,7 +366,9 @@ impl Dynamics {
     }
 
     /// Wheel–soil contact of one wheel (angles from the local terrain normal, forces along
-    /// the local tangent/normal then rotated to the world frame).
+    /// the local tangent/normal then rotated to the world frame). `shear_m` is the wheel's
+    /// rest shear state and `dt` the step it will be advanced by (its spring is implicit).
+    #[allow(clippy::too_many_arguments)]
     fn wheel_contact(
         &self,
         terrain: &Terrain,
@@ -299,6 +376,8 @@ impl Dynamics {
         centre: Vector2<f64>,
         vel: Vector2<f64>,
         omega: f64,
+        shear_m: f64,
+        dt: f64,
         cache: &mut SlipJacobian,
     ) -> Result<(WheelContact, ContactJac)> {
         let r = wheel.radius_m;
@@ -349,7 +428,11 @@ impl Dynamics {
         let soil = terrain.soil(soil_index);
         let u = rim.abs().max(v_t.abs());
         let vref = self.contact.rest_speed_mps;
-        let (mu, dmu) = smoothstep(u / vref);
+        let (mu, dmu) = if self.settling {
+            (0.0, 0.0)
+        } else {
+            smoothstep(u / vref)
+        };
         let dmu_du = dmu / vref;
         let (du_dw, du_dv) = if rim.abs() >= v_t.abs() {
             (r * rim.signum(), 0.0)
@@ -366,7 +449,7 @@ impl Dynamics {
             let a = ContactAngles::from_entry(soil, entry, slip);
             let f0 = contact::rigid_forces(soil, wheel, a, slip);
             if cache.stale(slip, entry, wheel.radius_m) {
-                let h = if slip > 0.999 { -1e-4 } else { 1e-4 };
+                let h = if slip > 1.999 { -1e-4 } else { 1e-4 };
                 let a1 = ContactAngles::from_entry(soil, entry, slip + h);
                 let f1 = contact::rigid_forces(soil, wheel, a1, slip + h);
                 *cache = SlipJacobian {
@@ -393,10 +476,32 @@ impl Dynamics {
         let fn_total = fn_elastic - c * v_n;
         let clamped = fn_total <= 0.0;
         let fnorm = fn_total.max(0.0);
+        // Rest shear (docs/contact_regimes.md): the patch, pushed by j without rolling, resists
+        // with the Janosi law over its Mohr–Coulomb capacity, plus damping; the spring is
+        // implicit in the step (j_next = j + dt·w), so its force is taken at j + dt·w.
+        let patch = 2.0 * r * entry;
+        let w_slip = rim - v_t;
+        let rest_cap = soil.cohesion_pa * wheel.width_m * patch
+            + fn_elastic.max(0.0) * soil.friction_angle_rad().tan();
+        let (f_rest, df_rest_dw) = if mu < 1.0 && !clamped {
+            let cap = rest_cap;
+            let k0 = soil.shear_modulus_m;
+            let e = (-shear_m.abs() / k0).exp();
+            let spring = cap * (1.0 - e) * shear_m.signum();
+            let slope = cap / k0 * e * dt + self.contact.shear_damping_n_s_per_m;
+            let f = spring + slope * w_slip;
+            if f.abs() >= cap {
+                (cap.copysign(f), 0.0)
+            } else {
+                (f, slope)
+            }
+        } else {
+            (0.0, 0.0)
+        };
         // A wheel lifting off faster than the soil unloads carries no load and no shear.
         let shear = if clamped { 0.0 } else { mu };
-        let ft = dir * shear * roll.drawbar_pull_n;
-        let tq = dir * shear * roll.torque_nm;
+        let ft = dir * shear * roll.drawbar_pull_n + (1.0 - mu) * f_rest;
+        let tq = dir * shear * roll.torque_nm + (1.0 - mu) * r * f_rest;
         let base = [
             roll.drawbar_pull_n,
             roll.vertical_n - fz_static,
@@ -411,6 +516,11 @@ impl Dynamics {
         for j in [0, 2] {
             d_dv[j] *= dir;
             d_dw[j] *= dir;
+        }
+        // Rest shear: w = rω − v_t, and its fade with μ.
+        for (j, arm) in [(0, 1.0), (2, r)] {
+            d_dv[j] += arm * ((1.0 - mu) * -df_rest_dw - f_rest * dmu_du * du_dv);
+            d_dw[j] += arm * ((1.0 - mu) * df_rest_dw * r - f_rest * dmu_du * du_dw);
         }
         if clamped {
             d_dv = [0.0; 3];
@@ -447,16 +557,20 @@ impl Dynamics {
                 d_dv,
                 d_dw,
                 damping: if clamped { 0.0 } else { c },
+                patch_m: patch,
+                rest: [1.0 - mu, f_rest, df_rest_dw, rest_cap],
             },
         ))
     }
 
-    /// Contacts of the three wheels at a state (no stepping).
+    /// Contacts of the three wheels at a state (no stepping; the rest shear as for a step
+    /// of `dt`).
     pub fn contacts(
         &self,
         terrain: &Terrain,
         wheel: &Wheel,
         s: &DynState,
+        dt: f64,
     ) -> Result<[WheelContact; 3]> {
         let k = self.kinematics(s);
         let mut out = [WheelContact::NONE; 3];
@@ -469,6 +583,8 @@ impl Dynamics {
                     k.wheel[i],
                     k.wheel_vel[i],
                     s.omega[i],
+                    s.shear_m[i],
+                    dt,
                     &mut scratch,
                 )?
                 .0;
@@ -503,6 +619,8 @@ impl Dynamics {
                 k.wheel[i],
                 k.wheel_vel[i],
                 s.omega[i],
+                s.shear_m[i],
+                dt,
                 &mut cache[i],
             )?;
             contacts[i] = c;
@@ -524,6 +642,34 @@ impl Dynamics {
                 again = true;
             }
         }
+        // The rest shear is linear in the step's slip-velocity change; where that would
+        // carry it past the soil's capacity, it slides at the capacity instead.
+        for i in 0..3 {
+            let [weight, force, slope, cap] = jacs[i].rest;
+            if weight <= 0.0 || slope <= 0.0 {
+                continue;
+            }
+            let j = point_jac(WHEEL_BODY[i], k.wheel_off[i]);
+            let dv = j * du.fixed_rows::<4>(0);
+            let dw = wheel.radius_m * du[4 + i] - jacs[i].t.dot(&dv);
+            let predicted = force + slope * dw;
+            if predicted.abs() > cap {
+                let r = wheel.radius_m;
+                let df = weight * (cap.copysign(predicted) - force);
+                let c = &mut contacts[i];
+                c.local.drawbar_pull_n += df;
+                c.local.torque_nm += r * df;
+                c.force_world_n[0] += jacs[i].t.x * df;
+                c.force_world_n[1] += jacs[i].t.y * df;
+                let cj = &mut jacs[i];
+                cj.d_dv[0] += weight * slope;
+                cj.d_dw[0] -= weight * slope * r;
+                cj.d_dv[2] += r * weight * slope;
+                cj.d_dw[2] -= r * weight * slope * r;
+                cj.rest[2] = 0.0;
+                again = true;
+            }
+        }
         if again {
             du = self.solve_step(&k, s, &contacts, &jacs, duty, clamp, dt)?;
         }
@@ -533,6 +679,19 @@ impl Dynamics {
         }
         for i in 0..3 {
             s.omega[i] += du[4 + i];
+        }
+        // Rest shear: j grows with the slip velocity w = rω − v_t and relaxes as fresh soil
+        // enters the patch (rate |v_t|/patch length), implicitly.
+        let k1 = self.kinematics(s);
+        for i in 0..3 {
+            if !contacts[i].in_contact {
+                s.shear_m[i] = 0.0;
+                continue;
+            }
+            let v_t = jacs[i].t.dot(&k1.wheel_vel[i]);
+            let w = wheel.radius_m * s.omega[i] - v_t;
+            let relax = dt * v_t.abs() / jacs[i].patch_m.max(1e-6);
+            s.shear_m[i] = (s.shear_m[i] + dt * w) / (1.0 + relax);
         }
         Ok(contacts)
     }
@@ -597,6 +756,10 @@ impl Dynamics {
                 .add_assign(&dg_dq.transpose());
             d[(4 + i, 4 + i)] += -km - cj.d_dw[2];
         }
+        // Bogie stop on q₃ (relative bogie angle), its spring implicit like the contact's.
+        let (tau, ks, cs) = self.joints.stop(s.q[3], s.qd[3]);
+        f[3] += tau - ks * dt * s.qd[3];
+        d[(3, 3)] -= ks * dt + cs;
         let a = m - d * dt;
         let rhs = f * dt;
         a.lu()

@@ -6,6 +6,7 @@ mod actuator;
 mod config;
 mod dynamics;
 pub mod geometry;
+mod metrics;
 mod sim;
 pub mod terrain;
 
@@ -15,5 +16,6 @@ pub use dynamics::{
     ContactParams, DynState, Dynamics, WheelContact, BOGIE, ROCKER_CHASSIS, WHEEL_BODY,
 };
 pub use geometry::{Geometry, MassModel, Masses, StaticLoads};
+pub use metrics::{StuckDetector, STUCK_PROGRESS_M, STUCK_SLIP, STUCK_WINDOW_S};
 pub use sim::{run, Drive, Plant, PlantState, RunMetrics, RunResult, Setup, Start, WheelState};
 pub use terrain::Terrain;

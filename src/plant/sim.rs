@@ -8,6 +8,7 @@ use super::actuator::{Actuator, ActuatorStatus};
 use super::config::RoverConfig;
 use super::dynamics::{DynState, Dynamics, SlipJacobian, WheelContact};
 use super::geometry::{self, MassModel, StaticLoads};
+use super::metrics::StuckDetector;
 use super::terrain::Terrain;
 use crate::error::{in_range, positive, Error, Result};
 use crate::physics::contact::{self, ContactAngles, Wheel};
@@ -126,14 +127,13 @@ struct Accum {
     energy: f64,
     egp_sum: f64,
     egp_n: u64,
-    slipping_since: Option<f64>,
-    stuck_slip: bool,
-    /// (t, x_B) every 0.1 s, for the no-progress test.
-    track: Vec<(f64, f64)>,
+    stuck: StuckDetector,
 }
 
-/// Seconds of sustained slip ≥ 0.9 (all wheels) or of progress < 5 mm that count as stuck.
-const STUCK_WINDOW_S: f64 = 2.0;
+/// Longest settling before t = 0 on non-level ground, s.
+const SETTLE_MAX_S: f64 = 5.0;
+/// Shortest settling (the slowest mode, the tangential shear spring, takes ≈ 0.2 s), s.
+const SETTLE_MIN_S: f64 = 0.5;
 
 /// The plant: model, terrain, actuator and state.
 #[derive(Debug, Clone)]
@@ -186,6 +186,7 @@ impl Plant {
             config.wheel_spin_inertia_kgm2,
             config.contact.clone(),
             config.motor.clone(),
+            config.joints.clone(),
         );
         let wheel = Wheel::new(setup.radius_m, width_override.unwrap_or(actuator.width_m()))?;
         let (state, loads) =
@@ -214,6 +215,7 @@ impl Plant {
             jacobians: [SlipJacobian::default(); 3],
         };
         plant.check_step()?;
+        plant.settle()?;
         let duty = match setup.drive {
             Drive::Duty(d) => [Motor::check_duty(d)?; 3],
             Drive::Speed(v) => plant.duty_for_speed(in_range("speed_mps", v, -2.0, 2.0)?)?,
@@ -261,6 +263,70 @@ impl Plant {
                      most 0.02 s)"
                 ),
             });
+        }
+        Ok(())
+    }
+
+    /// Lets the rover come to rest before t = 0 when the ground under a wheel is not level:
+    /// from the static pose, the dynamics run in the rest regime only (static patch and rest
+    /// shear, no rolling shear) with the motors braking (0 % duty) until every
+    /// speed is below 1e-7 (m/s, rad/s) after at least [`SETTLE_MIN_S`], or [`SETTLE_MAX_S`]
+    /// pass; then the speeds are zeroed.
+    /// The contact loads and the rest shear of the patches are then those of static
+    /// equilibrium on that ground (on level ground the static pose already is).
+    fn settle(&mut self) -> Result<()> {
+        let k = self.kin();
+        let level = k
+            .wheel
+            .iter()
+            .all(|w| self.terrain.slope_rad(w.x).abs() < 1e-9);
+        if level {
+            return Ok(());
+        }
+        let wheel = self.wheel();
+        self.dynamics.settling = true;
+        let settled = self.settle_steps(&wheel);
+        self.dynamics.settling = false;
+        settled?;
+        self.state.qd = [0.0; 4];
+        self.state.omega = [0.0; 3];
+        self.jacobians = [SlipJacobian::default(); 3];
+        self.x0 = self.state.q[0];
+        Ok(())
+    }
+
+    fn settle_steps(&mut self, wheel: &Wheel) -> Result<()> {
+        let steps = (SETTLE_MAX_S / self.dt).ceil() as u64;
+        let at_least = (SETTLE_MIN_S / self.dt).ceil() as u64;
+        for n in 0..steps {
+            self.dynamics
+                .step(
+                    &self.terrain,
+                    wheel,
+                    [0.0; 3],
+                    &mut self.state,
+                    self.dt,
+                    &mut self.jacobians,
+                )
+                .map_err(|e| {
+                    Error::NoSolution(format!("settling on terrain '{}': {e}", self.terrain.name))
+                })?;
+            let s = &self.state;
+            if !s
+                .q
+                .iter()
+                .chain(&s.qd)
+                .chain(&s.omega)
+                .all(|v| v.is_finite())
+            {
+                return Err(Error::NoSolution(format!(
+                    "settling on terrain '{}': non-finite state",
+                    self.terrain.name
+                )));
+            }
+            if n >= at_least && s.qd.iter().chain(&s.omega).all(|v| v.abs() < 1e-7) {
+                break;
+            }
         }
         Ok(())
     }
@@ -341,7 +407,7 @@ impl Plant {
 
     fn contacts(&self) -> Result<[WheelContact; 3]> {
         self.dynamics
-            .contacts(&self.terrain, &self.wheel(), &self.state)
+            .contacts(&self.terrain, &self.wheel(), &self.state, self.dt)
     }
 
     /// Sets the PWM duty of each wheel, percent (−100..100).
@@ -512,7 +578,6 @@ impl Plant {
         let a = &mut self.acc;
         a.steps += 1;
         a.energy += o.power_w * self.dt;
-        let mut all_slipping = true;
         for (i, w) in o.wheels.iter().enumerate() {
             if w.in_contact {
                 a.slip_sum[i] += w.slip;
@@ -523,18 +588,9 @@ impl Plant {
             if w.in_contact && (a.slip_n[i] == 1 || w.slip > a.slip_max[i]) {
                 a.slip_max[i] = w.slip;
             }
-            all_slipping &= w.slip >= 0.9;
         }
-        if all_slipping {
-            let since = *a.slipping_since.get_or_insert(self.time);
-            a.stuck_slip |= self.time - since >= STUCK_WINDOW_S;
-        } else {
-            a.slipping_since = None;
-        }
-        let last_t = a.track.last().map_or(f64::NEG_INFINITY, |p| p.0);
-        if self.time - last_t >= 0.1 - 1e-9 {
-            a.track.push((self.time, o.pivot_b_m[0]));
-        }
+        a.stuck
+            .update(self.time, &self.duty, o.pivot_b_m[0], &o.wheels);
     }
 
     /// Outputs of the last step (or of the initial state).
@@ -548,16 +604,6 @@ impl Plant {
         let t = self.time.max(1e-12);
         let distance = self.out.pivot_b_m[0] - self.x0;
         let mean = |i: usize| a.slip_sum[i] / (a.slip_n[i].max(1) as f64);
-        let driving = self.duty.iter().any(|d| d.abs() > 1.0);
-        let no_progress = driving
-            && self.time >= STUCK_WINDOW_S
-            && a.track.last().is_some_and(|&(tl, xl)| {
-                a.track
-                    .iter()
-                    .rev()
-                    .find(|p| tl - p.0 >= STUCK_WINDOW_S - 1e-9)
-                    .is_some_and(|p| (xl - p.1).abs() < 0.005)
-            });
         RunMetrics {
             duration_s: self.time,
             dt_s: self.dt,
@@ -568,7 +614,7 @@ impl Plant {
             energy_j: a.energy,
             mean_power_w: a.energy / t,
             mean_egp_pa: a.egp_sum / (a.egp_n.max(1) as f64),
-            stuck: a.stuck_slip || no_progress,
+            stuck: a.stuck.ever_stuck(),
             final_pitch_deg: self.out.pitch_deg,
             duty_pct: self.duty,
         }
@@ -620,12 +666,22 @@ fn static_pose(
         q: [mm.bogie_pivot_m[0], mm.bogie_pivot_m[1], 0.0, 0.0],
         qd: [0.0; 4],
         omega: [0.0; 3],
+        shear_m: [0.0; 3],
     };
     let mut loads = None;
     let offs = dynamics.wheel_offsets();
     for _ in 0..4 {
-        // Centre heights: ground + radius − static sinkage (vertical on the run-in).
-        let y = |x: f64, i: usize| terrain.height(x) + wheel.radius_m - depth[i];
+        // Centre heights: the centre at radius − static sinkage from the ground along its
+        // normal (closest point), so a wheel on a slope sinks as much as on level ground.
+        let y = |x: f64, i: usize| {
+            let target = wheel.radius_m - depth[i];
+            let mut y = terrain.height(x) + target;
+            for _ in 0..4 {
+                let g = terrain.closest(Vector2::new(x, y), 2.0 * wheel.radius_m);
+                y += (target - g.distance_m) / g.normal.y.max(0.2);
+            }
+            y
+        };
         let x1 = nominal[0][0];
         let w1 = Vector2::new(x1, y(x1, 0));
         let mut x2 = nominal[1][0];
@@ -657,7 +713,8 @@ fn static_pose(
         )?;
         for (i, d) in depth.iter_mut().enumerate() {
             let soil = terrain.soil_at(k.wheel[i].x);
-            let theta = contact::static_contact_angle(soil, wheel, l.wheel_n[i])?;
+            let normal = l.wheel_n[i] * terrain.slope_rad(k.wheel[i].x).cos();
+            let theta = contact::static_contact_angle(soil, wheel, normal)?;
             *d = contact::sinkage_from_entry(wheel.radius_m, theta);
         }
         loads = Some(l);

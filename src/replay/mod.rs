@@ -32,7 +32,7 @@ use crate::msgs::{
     WheelState,
 };
 use crate::physics::Soil;
-use crate::plant::{ActuatorStatus, Drive, Plant, RoverConfig, Setup, Start};
+use crate::plant::{ActuatorStatus, Drive, Plant, RoverConfig, Setup, Start, StuckDetector};
 use crate::table::{CandidateSimulator, OnDemand, OnDemandKey, Table, TerrainKind};
 use ground::{Ground, GroundSpec};
 use report::*;
@@ -44,10 +44,6 @@ const PLOT_POINTS: usize = 4000;
 const MEMO_SIZE: usize = 256;
 /// Most reconfigurations listed in the report.
 const MAX_LISTED: usize = 10_000;
-/// Stuck: slip threshold and window (as the plant's own run metric).
-const STUCK_SLIP: f64 = 0.9;
-const STUCK_WINDOW_S: f64 = 2.0;
-const STUCK_PROGRESS_M: f64 = 0.005;
 
 /// Replay settings.
 #[derive(Debug, Clone)]
@@ -240,10 +236,8 @@ pub struct Engine {
     config_time: BTreeMap<i64, (f64, f64, f64)>,
     moving_s: f64,
     stuck: Vec<StuckEvent>,
-    slipping_since: Option<f64>,
-    stalled_since: Option<f64>,
+    stuck_rule: StuckDetector,
     stuck_open: Option<(f64, String)>,
-    progress: VecDeque<(f64, f64)>,
     rejections: Vec<String>,
     rec_reconfig: Option<ReconfigComparison>,
     rec_pwm: Option<(PwmComparison, Rms)>,
@@ -314,10 +308,8 @@ impl Engine {
             config_time: BTreeMap::new(),
             moving_s: 0.0,
             stuck: Vec::new(),
-            slipping_since: None,
-            stalled_since: None,
+            stuck_rule: StuckDetector::new(),
             stuck_open: None,
-            progress: VecDeque::new(),
             rejections: Vec::new(),
             rec_reconfig: None,
             rec_pwm: None,
@@ -421,51 +413,11 @@ impl Engine {
                 .or_insert((st.radius_m, st.width_m, 0.0));
             e.2 += dt;
         }
-        // Stuck detection (sustained full slip, or no progress, while driving).
-        let driving = plant.duty().iter().any(|d| d.abs() > 1.0);
-        let contact: Vec<f64> = st
-            .wheels
-            .iter()
-            .filter(|w| w.in_contact)
-            .map(|w| w.slip)
-            .collect();
-        let slipping = driving && !contact.is_empty() && contact.iter().all(|s| *s >= STUCK_SLIP);
-        self.slipping_since = if slipping {
-            Some(self.slipping_since.unwrap_or(t))
-        } else {
-            None
-        };
-        if self
-            .plant_steps
-            .is_multiple_of((0.1 / dt).round().max(1.0) as u64)
-        {
-            self.progress.push_back((t, st.pivot_b_m[0]));
-            while self
-                .progress
-                .front()
-                .is_some_and(|p| t - p.0 > STUCK_WINDOW_S + 1e-9)
-            {
-                self.progress.pop_front();
-            }
-            let stalled = driving
-                && self.progress.front().is_some_and(|p| {
-                    t - p.0 >= STUCK_WINDOW_S - 1e-9
-                        && (st.pivot_b_m[0] - p.1).abs() < STUCK_PROGRESS_M
-                });
-            self.stalled_since = if stalled {
-                Some(self.stalled_since.unwrap_or(t - STUCK_WINDOW_S))
-            } else {
-                None
-            };
-        }
-        let slip_stuck = self
-            .slipping_since
-            .filter(|s| t - s >= STUCK_WINDOW_S)
-            .map(|s| (s, "slip >= 0.9 on every wheel in contact for 2 s"));
-        let stall_stuck = self
-            .stalled_since
-            .map(|s| (s, "under 5 mm of progress in 2 s while driving"));
-        match (slip_stuck.or(stall_stuck), self.stuck_open.take()) {
+        // Stuck detection: the plant's rule (`plant::StuckDetector`).
+        let now = self
+            .stuck_rule
+            .update(t, &plant.duty(), st.pivot_b_m[0], &st.wheels);
+        match (now, self.stuck_open.take()) {
             (Some(_), Some(open)) => self.stuck_open = Some(open),
             (Some((since, why)), None) => self.stuck_open = Some((since, why.to_string())),
             (None, Some((since, why))) => self.close_stuck(since, t, why),

@@ -25,8 +25,7 @@ pub struct ConfigurationTime {
     pub time_s: f64,
 }
 
-/// A period in which the rover was stuck (sustained slip ≥ 0.9 on every wheel in contact,
-/// or under 5 mm of progress in 2 s, while driving).
+/// A period in which the rover was stuck (the plant's rule, `plant::StuckDetector`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StuckEvent {
     pub start_s: f64,
