@@ -213,6 +213,17 @@ fn the_stuck_rule_counts_wheels_in_contact_and_progress_in_the_drive_direction()
     assert!(!feed(50.0, 0.01, roll).0);
     // Parked (0 % duty): never stuck.
     assert!(!feed(0.0, 0.0, spin).0);
+    // Parked for 3 s, then driving off at 5 cm/s: the window starts with the drive.
+    let mut d = StuckDetector::new();
+    for n in 1..=600 {
+        let t = n as f64 * dt;
+        let (duty, x) = if t < 3.0 {
+            (0.0, 0.0)
+        } else {
+            (50.0, 0.05 * (t - 3.0))
+        };
+        assert!(d.update(t, &[duty; 3], x, &roll).is_none(), "stuck at {t}");
+    }
 }
 
 /// Defect: without joint stops the bogie rotated until the run ended "tipped over" at 7.5 s

@@ -3,7 +3,8 @@
 //! While the motors drive (some |duty| > 1 %), the rover is stuck when for 2 s either every
 //! wheel in contact slips at 0.9 or more (spinning in place; a wheel spinning forward while
 //! the rover slides back has slip above 1), or the bogie pivot advanced less than 5 mm in the
-//! commanded direction (stalled, or sliding back against the drive).
+//! commanded direction (stalled, or sliding back against the drive). Progress windows start
+//! when the drive starts or reverses, so a start from standstill is not a stall.
 
 use std::collections::VecDeque;
 
@@ -28,8 +29,10 @@ pub const REASON_PROGRESS: &str =
 pub struct StuckDetector {
     slipping_since: Option<f64>,
     stalled_since: Option<f64>,
-    /// (t, x_B) every 0.1 s over the last window.
+    /// (t, x_B) every 0.1 s over the last window, while driving in one direction.
     track: VecDeque<(f64, f64)>,
+    /// Drive direction of the samples in `track`.
+    track_direction: f64,
     ever: bool,
 }
 
@@ -64,8 +67,16 @@ impl StuckDetector {
         } else {
             None
         };
+        // Progress counts only while driving, and in one direction: a start from standstill
+        // or a reversal opens a new window.
+        if !driving || direction != self.track_direction {
+            self.track.clear();
+            self.track_direction = direction;
+        }
         let last = self.track.back().map_or(f64::NEG_INFINITY, |p| p.0);
-        if t - last >= TRACK_EVERY_S - 1e-9 {
+        if !driving {
+            self.stalled_since = None;
+        } else if t - last >= TRACK_EVERY_S - 1e-9 {
             self.track.push_back((t, pivot_x_m));
             while self
                 .track
@@ -88,9 +99,6 @@ impl StuckDetector {
             } else {
                 None
             };
-        }
-        if !driving {
-            self.stalled_since = None;
         }
         let slip = self
             .slipping_since
