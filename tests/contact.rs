@@ -441,3 +441,34 @@ fn slip_above_one_builds_more_pull_than_full_slip() {
     );
     assert!(one < 21f64.to_radians().tan(), "DP/N at slip 1 = {one}");
 }
+
+/// Why the 20° sandy-loam cells are beyond reach (README): a wheel carries W cos 20° of its
+/// W = 71 N share and must pull W sin 20°. It sinks more than 1 mm, yet r ≤ 0.15 m never pulls
+/// enough at any slip below 1, and the largest candidate only near full slip.
+#[test]
+fn sandy_loam_twenty_degrees_needs_near_full_slip() {
+    let soil = Soil::builtin("sandy_loam").unwrap();
+    let (w_share, grade) = (71.0, 20f64.to_radians());
+    let need = w_share * grade.sin();
+    let first_slip = |r: f64| {
+        let w = Wheel::new(r, 0.35 - r).unwrap();
+        let mut sink = f64::MAX;
+        let mut hit = None;
+        for k in 0..100 {
+            let s = k as f64 * 0.01;
+            let eq = rigid_equilibrium(&soil, &w, w_share * grade.cos(), s).unwrap();
+            sink = sink.min(eq.sinkage_m);
+            if hit.is_none() && eq.forces.drawbar_pull_n >= need {
+                hit = Some(s);
+            }
+        }
+        (hit, sink)
+    };
+    for r in [0.13, 0.14, 0.15] {
+        let (hit, sink) = first_slip(r);
+        assert!(hit.is_none(), "r = {r}: reaches W sin 20° at slip {hit:?}");
+        assert!(sink > 1e-3, "r = {r}: sinks {sink} m");
+    }
+    let (hit, _) = first_slip(0.17);
+    assert!(hit.is_some_and(|s| s >= 0.9), "r = 0.17: {hit:?}");
+}
