@@ -1,4 +1,4 @@
-//! Replay throughput and peak memory (SPEC §8): generates a bag of terrain_class at 10 Hz and
+//! Replay throughput and peak memory: generates a bag of terrain_class at 10 Hz and
 //! wheel_state at 50 Hz (10 and 60 minutes), replays each in a fresh process and reports
 //! simulated seconds per wall second and the peak RSS (VmHWM from /proc/self/status), which
 //! must not grow with the bag's length. Also the plant-step halving check on the replay: the

@@ -1,4 +1,4 @@
-# Grid for `wheel-reconfig table build` (thesis 4.6; SPEC 2.6).
+# Grid for `wheel-reconfig table build` (thesis 4.6).
 # Every candidate wheel is simulated on every cell: soils x (flat, each slope, each obstacle).
 soils:                      # built-in soil names or soil YAML files
   - dry_sand                # thesis Table 4.3

@@ -119,7 +119,7 @@ fn urc_wheel_matches_independent_python_values() {
     let rb = bekker::bulldozing_resistance(&soil, z, b).unwrap();
     assert!(rel(rb, 34.25490873305372) < 1e-12, "{rb}");
     let egp = bekker::effective_ground_pressure(50.0, 9.81, 6, r, b).unwrap();
-    // SPEC §2.2 check: 50·9.81/6/(0.15·0.1858) ≈ 2933.
+    // Table 3.4 check: 50·9.81/6/(0.15·0.1858) ≈ 2933.
     assert!(rel(egp, 2933.2615715823467) < 1e-12, "{egp}");
 }
 

@@ -21,7 +21,7 @@ fn num(v: &serde_json::Value, key: &str) -> f64 {
 }
 
 /// One JSON object with SI field names; URC values of Tables 3.4/3.5 (rows of 3.5 swapped
-/// back, SPEC §2.2): r = 0.15, x1 = x2 = 0.45, power ≈ 374.38 W, EGP ≈ 2931.68 Pa (±0.1%).
+/// back, docs/thesis_errata.md): r = 0.15, x1 = x2 = 0.45, power ≈ 374.38 W, EGP ≈ 2931.68 Pa (±0.1%).
 #[test]
 fn urc_json_reports_the_thesis_optimum() {
     let v = json(&["optimize", "--scenario", "urc", "--json"]);

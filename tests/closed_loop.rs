@@ -450,7 +450,7 @@ fn node_plant_report(d: u16, node_args: &[&str], plant_args: &[&str]) -> (Value,
 #[test]
 fn best_effort_pwm_reaches_the_plant_only_with_a_matching_reader() {
     let be = ["-p", "qos.pwm_setpoint:=sensor_data"];
-    // SPEC §9: a reliable reader ignores a best-effort writer.
+    // docs/dds_platform_notes.md: a reliable reader ignores a best-effort writer.
     let dom = domain();
     let (mismatched, _) = node_plant_report(dom.id, &be, &[]);
     assert_eq!(mismatched["counters"]["pwm_applied"], 0, "{mismatched}");

@@ -1,4 +1,4 @@
-//! Rigid wheel (thesis 4.1–4.14 with the SPEC §2.1 errata) against independent integrations,
+//! Rigid wheel (thesis 4.1–4.14 with the errata in docs/thesis_errata.md) against independent integrations,
 //! closed forms and physical laws.
 
 use wheel_reconfig::physics::contact::{

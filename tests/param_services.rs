@@ -5,13 +5,11 @@
 //!   `/parameter_events` it publishes and the set's effect on the running controller;
 //! - ros2-client's own service client in the "enhanced" mapping of rmw_fastrtps_cpp.
 //!
-//! Each test takes a DDS domain that no concurrent run can share (a loopback port held for
-//! the test's life is the lock) and synchronises on discovery, not on sleeps.
+//! Each test takes a DDS domain that no concurrent run can share (tests/common/domain.rs) and synchronises on discovery, not on sleeps.
 
 mod common;
 
 use std::io::{BufRead, BufReader};
-use std::net::TcpListener;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc;
@@ -21,17 +19,10 @@ use serde_json::{json, Value};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
-/// A free domain from 220 to 232 and the lock that keeps it ours.
-fn domain() -> (u16, TcpListener) {
-    for _ in 0..400 {
-        for d in 220..=232u16 {
-            if let Ok(l) = TcpListener::bind(("127.0.0.1", 47_000 + d)) {
-                return (d, l);
-            }
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    panic!("no free DDS domain in 220..=232 (ports 47220-47232 all held)");
+/// A domain no concurrent run shares (tests/common/domain.rs) and the lock that keeps it ours.
+fn domain() -> (u16, common::domain::Domain) {
+    let d = common::domain::domain();
+    (d.id, d)
 }
 
 fn require_cyclonedds() {

@@ -3,6 +3,8 @@
 //! Real DDS: the HIL `plant` publishes wheel_state at 50 Hz in real time; the recovered bag
 //! is counted with the Python `mcap` reader (not ours).
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
@@ -10,11 +12,6 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const BIN: &str = env!("CARGO_BIN_EXE_wheel-reconfig");
 const STATE_HZ: f64 = 50.0;
-
-/// Domains 2–5 (closed_loop.rs uses 221–232, the node's DDS tests 20–219).
-fn domain() -> u16 {
-    2 + (std::process::id() % 4) as u16
-}
 
 struct Proc(Child);
 
@@ -48,18 +45,21 @@ fn part_file(dir: &Path) -> Option<PathBuf> {
 }
 
 fn recover(input: &Path, output: &Path) -> serde_json::Value {
+    try_recover(input, output).unwrap_or_else(|e| panic!("bag recover: {e}"))
+}
+
+/// `bag recover --json`, or its error text.
+fn try_recover(input: &Path, output: &Path) -> Result<serde_json::Value, String> {
     let out = Command::new(BIN)
         .args(["bag", "recover", "--json"])
         .arg(input)
         .arg(output)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "bag recover: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    if !out.status.success() {
+        return Err(String::from_utf8_lossy(&out.stderr).into_owned());
+    }
+    Ok(serde_json::from_slice(&out.stdout).unwrap())
 }
 
 fn now_ns() -> u64 {
@@ -72,7 +72,8 @@ fn now_ns() -> u64 {
 #[test]
 fn sigkilled_record_is_recovered_but_for_the_last_second() {
     let dir = tempfile::tempdir().unwrap();
-    let d = domain();
+    let dom = common::domain::domain();
+    let d = dom.id;
     let bag = dir.path().join("rec.mcap");
     let mut rec = spawn(
         &[
@@ -111,7 +112,9 @@ fn sigkilled_record_is_recovered_but_for_the_last_second() {
         assert!(rec.0.try_wait().unwrap().is_none(), "record exited");
         if let Some(p) = part_file(dir.path()) {
             std::fs::copy(&p, &copy).unwrap();
-            if recover(&copy, &probe)["messages"].as_u64().unwrap() >= 3 * STATE_HZ as u64 {
+            // A .part just opened may not hold the magic bytes yet: probe again.
+            let n = try_recover(&copy, &probe).map_or(0, |r| r["messages"].as_u64().unwrap());
+            if n >= 3 * STATE_HZ as u64 {
                 break;
             }
         }

@@ -64,7 +64,15 @@ fn nan_soils_thresholds_and_grid_values_are_refused() {
 
 #[test]
 fn a_changed_fingerprint_or_soil_parameter_is_detected() {
-    let e = refused("fingerprint: 5", "fingerprint: 6");
+    // Flip the first hex digit of whatever fingerprint the shipped table carries.
+    let text = shipped();
+    let at = text.find("\nfingerprint: ").unwrap() + "\nfingerprint: ".len();
+    let digit = &text[at..at + 1];
+    let other = if digit == "0" { "1" } else { "0" };
+    let e = refused(
+        &format!("fingerprint: {digit}"),
+        &format!("fingerprint: {other}"),
+    );
     assert!(e.contains("fingerprint") && e.contains("edited"), "{e}");
     // A finite, valid but different soil parameter: only the fingerprint can tell.
     let e = refused("  kc: 900.0", "  kc: 901.0");

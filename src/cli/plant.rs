@@ -1,4 +1,4 @@
-//! `wheel-reconfig plant`: the HIL plant node (SPEC §5) standing in for the rover hardware.
+//! `wheel-reconfig plant`: the HIL plant node standing in for the rover hardware.
 
 use std::path::PathBuf;
 

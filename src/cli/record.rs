@@ -1,5 +1,5 @@
 //! `wheel-reconfig record`: record the node's and plant's topics over DDS into a rosbag2
-//! MCAP (SPEC §6), finished cleanly on SIGINT/SIGTERM or after `--duration`.
+//! MCAP, finished cleanly on SIGINT/SIGTERM or after `--duration`.
 
 use std::path::PathBuf;
 

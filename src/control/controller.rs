@@ -1,4 +1,4 @@
-//! The controller step (SPEC §3): terrain → wheel geometry decision (look-up, on-demand
+//! The controller step: terrain → wheel geometry decision (look-up, on-demand
 //! simulation as an explicit request, fallback), debounce/confidence/hysteresis, actuator
 //! busy/fault handling, stale-input safety and PWM (feed-forward + PI trim).
 //!

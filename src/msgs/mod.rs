@@ -3,7 +3,7 @@
 //! `diagnostic_msgs/*`, `rosgraph_msgs/Clock`), none of which ship with ros2-client.
 //!
 //! Structs derive serde in `.msg` field order and use only plain fields (no `char`, `Option`
-//! or enums: SPEC §9), so `cdr-encoding` — the serializer RustDDS itself uses — writes exactly
+//! or enums: docs/dds_platform_notes.md), so `cdr-encoding` — the serializer RustDDS itself uses — writes exactly
 //! the ROS 2 CDR layout. Each type carries its ROS and DDS names and its `ros2msg` schema text,
 //! built from the `.msg` files with `include_str!` so the two cannot drift.
 

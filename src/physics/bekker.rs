@@ -44,7 +44,7 @@ fn check_soil_n(soil: &Soil) -> Result<f64> {
     Ok(n)
 }
 
-/// Static sinkage (3.12) with the SPEC §2.2 erratum:
+/// Static sinkage (3.12) with the erratum in docs/thesis_errata.md:
 /// z = [3W / ((3 − n)(kc + b·kφ)·√D)]^(2/(2n+1)), D = 2r (the thesis prints 2n/(2n+1)).
 pub fn static_sinkage(soil: &Soil, load_n: f64, radius_m: f64, width_m: f64) -> Result<f64> {
     check_wheel(load_n, radius_m, width_m)?;

@@ -1,4 +1,4 @@
-//! Rigid wheel on deformable soil (thesis 4.2.1, eqs 4.1–4.14, with the errata of SPEC §2.1).
+//! Rigid wheel on deformable soil (thesis 4.2.1, eqs 4.1–4.14, with the errata in docs/thesis_errata.md).
 //!
 //! Conventions: angles are measured from the local terrain normal through the wheel centre,
 //! positive towards the direction of travel, so the entry angle θf is positive and the exit
@@ -82,8 +82,8 @@ pub fn entry_from_sinkage(radius_m: f64, sinkage_m: f64) -> f64 {
     (1.0 - sinkage_m / radius_m).clamp(-1.0, 1.0).acos()
 }
 
-/// Exit angle θr = −acos(1 − λh/r) with h = r(1 − cos θf) (4.8; SPEC erratum: behind the
-/// vertical, so negative). λ = 0 gives θr = 0.
+/// Exit angle θr = −acos(1 − λh/r) with h = r(1 − cos θf) (4.8; erratum in
+/// docs/thesis_errata.md: behind the vertical, so negative). λ = 0 gives θr = 0.
 pub fn exit_angle(lambda: f64, entry_rad: f64) -> f64 {
     let ratio = 1.0 - lambda * (1.0 - entry_rad.cos());
     -ratio.clamp(-1.0, 1.0).acos()
@@ -213,7 +213,7 @@ impl StressModel {
         }
     }
 
-    /// Shear stress τ(θ) (4.11) with the Janosi exponent's minus sign restored (SPEC §2.1).
+    /// Shear stress τ(θ) (4.11) with the Janosi exponent's minus sign restored (docs/thesis_errata.md).
     /// For negative shear displacement (braking) the same law acts in reverse, bounded by the
     /// Mohr–Coulomb limit.
     ///

@@ -1,4 +1,4 @@
-//! DC drive motor with PWM (thesis 4.3, eqs 4.24–4.30; SPEC §2.4). All quantities are at the
+//! DC drive motor with PWM (thesis 4.3, eqs 4.24–4.30). All quantities are at the
 //! wheel shaft (the thesis's 30 N·m / 50 rpm figures are a gear-motor's output).
 
 use serde::{Deserialize, Serialize};

@@ -1,4 +1,4 @@
-//! Soil parameters (thesis Tables 3.2 and 4.3; SPEC §2.1) and the built-in soils.
+//! Soil parameters (thesis Tables 3.2 and 4.3) and the built-in soils.
 //!
 //! A soil file is YAML with the keys of [`Soil`]; unknown keys are rejected so that a typo
 //! is reported with its line. The built-in soils are the files in `config/soils/`, compiled in.

@@ -1,4 +1,4 @@
-//! Bag replay core (SPEC §6): the recorded terrain stream (and wheel state, when recorded)
+//! Bag replay core: the recorded terrain stream (and wheel state, when recorded)
 //! drives the same [`Controller`] as the live node, and the full rocker-bogie plant runs
 //! against its commands on a fixed step, deterministically. No I/O here: the shell
 //! (`crate::bag::replay`) reads the bag, calls [`Engine`] in log-time order and writes what

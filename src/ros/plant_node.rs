@@ -1,4 +1,4 @@
-//! HIL plant node (SPEC §5): the rocker-bogie plant (thesis 4.4–4.5) stands in for the rover.
+//! HIL plant node: the rocker-bogie plant (thesis 4.4–4.5) stands in for the rover.
 //! It runs in real time (or `rate` times it) on a course, applies `wheel_reconfig` through
 //! the wheel actuator and `pwm_setpoint` as motor duties, and publishes `wheel_state`,
 //! ground-truth `terrain_class` (optional label noise) and optionally `/clock`.
@@ -78,7 +78,7 @@ pub struct PlantNodeConfig {
     pub frame_id: String,
     pub wheel_names: Vec<String>,
     /// `pwm_setpoint` subscription: match the node's `qos.pwm_setpoint` (a reliable reader
-    /// ignores a best-effort writer, SPEC §9).
+    /// ignores a best-effort writer, docs/dds_platform_notes.md).
     #[serde(skip)]
     pub pwm_qos: InputQos,
     pub topics: PlantTopics,

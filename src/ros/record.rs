@@ -1,5 +1,5 @@
 //! Records the node's and plant's topics over DDS into a rosbag2 MCAP (like `ros2 bag
-//! record`, SPEC §6): one subscription per topic, log time = receive time, the file finished
+//! record`): one subscription per topic, log time = receive time, the file finished
 //! cleanly on SIGINT/SIGTERM or after a duration.
 
 use std::path::PathBuf;
@@ -102,7 +102,7 @@ pub struct RecordConfig {
     pub topics: Vec<(String, Kind)>,
     pub duration_s: Option<f64>,
     /// Best-effort readers for every topic but `wheel_reconfig` (they also match reliable
-    /// writers; a reliable reader ignores best-effort ones, SPEC §9).
+    /// writers; a reliable reader ignores best-effort ones, docs/dds_platform_notes.md).
     pub best_effort: bool,
 }
 

@@ -1,4 +1,4 @@
-//! The terrain grid and candidate wheels a table is built over (SPEC §2.6), from
+//! The terrain grid and candidate wheels a table is built over, from
 //! `config/table_grid.yaml`.
 
 use serde::{Deserialize, Serialize};

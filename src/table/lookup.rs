@@ -1,4 +1,4 @@
-//! The look-up table (thesis 4.6.2, Table 4.6; SPEC §2.6): cells of soil × terrain kind, each
+//! The look-up table (thesis 4.6.2, Table 4.6): cells of soil × terrain kind, each
 //! with every candidate's metrics and the winner, and the look-up rule the node uses.
 //!
 //! Look-up rule:

@@ -1,4 +1,4 @@
-//! On-demand decisions for terrain the table does not cover (SPEC §2.6, §3): simulate every
+//! On-demand decisions for terrain the table does not cover: simulate every
 //! candidate on that terrain, score them, and keep the result in a bounded cache.
 
 use std::collections::{HashMap, VecDeque};

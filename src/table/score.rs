@@ -1,5 +1,5 @@
 //! Goodness scoring of candidate wheels (thesis 4.6.2, reconstructed from Tables 4.4→4.5→4.6;
-//! SPEC §2.6): for each metric m and candidate i, G_i = 100·(1 − (m_i − m_min)/m_min); the
+//! for each metric m and candidate i, G_i = 100·(1 − (m_i − m_min)/m_min); the
 //! total is Σ w_m·G_i and the highest total wins. Stuck candidates are disqualified.
 
 use serde::{Deserialize, Serialize};
