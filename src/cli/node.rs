@@ -150,12 +150,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         }
         return Ok(());
     }
-    super::output::init_logging(
-        &ros.log_levels,
-        &cfg.node_name,
-        !ros.disable_stdout,
-        !ros.disable_rosout,
-    )?;
+    super::output::init_ros_logging(&ros, &cfg.node_name)?;
     for w in &cfg.warnings {
         tracing::warn!("{w}");
     }

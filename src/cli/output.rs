@@ -100,6 +100,19 @@ pub fn log_filter(
         .join(","))
 }
 
+/// Logging for a DDS shell as its `--ros-args` ask (`--log-level`, `--disable-*-logs`).
+pub fn init_ros_logging(
+    ros: &crate::ros::params::RosArgs,
+    node_logger: &str,
+) -> anyhow::Result<()> {
+    init_logging(
+        &ros.log_levels,
+        node_logger,
+        !ros.disable_stdout,
+        !ros.disable_rosout,
+    )
+}
+
 /// Logging of the long-running DDS commands (node, plant, record): the filter of
 /// [`log_filter`], to stderr unless `--disable-stdout-logs`, to `/rosout` unless
 /// `--disable-rosout-logs` (the `/rosout` writer starts with the DDS node).

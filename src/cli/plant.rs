@@ -104,12 +104,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         cfg.wheel_names = n.clone();
     }
     cfg.validate()?;
-    super::output::init_logging(
-        &ros.log_levels,
-        &cfg.node_name,
-        !ros.disable_stdout,
-        !ros.disable_rosout,
-    )?;
+    super::output::init_ros_logging(&ros, &cfg.node_name)?;
     let report = plant_node::run(cfg)?;
     if args.json {
         crate::cli::output::print_json(&report)?;

@@ -53,12 +53,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         args.duration,
     )?;
     cfg.best_effort = args.best_effort;
-    super::output::init_logging(
-        &ros.log_levels,
-        &cfg.node_name,
-        !ros.disable_stdout,
-        !ros.disable_rosout,
-    )?;
+    super::output::init_ros_logging(&ros, &cfg.node_name)?;
     let report = record::run(cfg)?;
     if args.json {
         let messages: serde_json::Map<String, serde_json::Value> = report
