@@ -77,6 +77,38 @@ impl Error {
         }
     }
 
+    /// [`Error::yaml`] for a parse of `text`: a duplicated key is reported at its second
+    /// occurrence (serde_yaml points at the first, or at the mapping), naming the first.
+    pub fn yaml_in(file: impl Into<PathBuf>, text: &str, err: &serde_yaml::Error) -> Self {
+        let (Some(loc), Some(key)) = (err.location(), duplicate_key(&err.to_string())) else {
+            return Error::yaml(file, err);
+        };
+        let indent = loc.column().saturating_sub(1);
+        let mut at = Vec::new();
+        for (i, l) in text.lines().enumerate().skip(loc.line().saturating_sub(1)) {
+            let body = l.trim_start();
+            let own = l.len() - body.len();
+            if !body.is_empty() && !body.starts_with('#') && own < indent {
+                break; // left the mapping
+            }
+            let is_key = own == indent
+                && body
+                    .strip_prefix(key.as_str())
+                    .is_some_and(|r| r.trim_start().starts_with(':'));
+            if is_key {
+                at.push(i + 1);
+            }
+        }
+        match at[..] {
+            [first, again, ..] => Error::Config {
+                file: file.into(),
+                line: Some(again),
+                msg: format!("key \"{key}\" given again (first at line {first})"),
+            },
+            _ => Error::yaml(file, err),
+        }
+    }
+
     /// A YAML parse error located in `file`, with serde_yaml's line when it has one.
     pub fn yaml(file: impl Into<PathBuf>, err: &serde_yaml::Error) -> Self {
         Error::Config {
@@ -85,6 +117,15 @@ impl Error {
             msg: err.to_string(),
         }
     }
+}
+
+/// The key of serde_yaml's `duplicate entry with key "K"` or ``duplicate field `K` ``.
+fn duplicate_key(msg: &str) -> Option<String> {
+    if let Some(rest) = msg.split("duplicate entry with key \"").nth(1) {
+        return Some(rest.split('"').next()?.to_string());
+    }
+    let rest = msg.split("duplicate field `").nth(1)?;
+    Some(rest.split('`').next()?.to_string())
 }
 
 /// Checks that `value` is finite and strictly positive.

@@ -73,3 +73,34 @@ fn a_device_as_a_bag_and_a_full_disk_are_named() {
         assert!(e.contains("--csv") && e.contains("/dev/full"), "{e}");
     }
 }
+
+#[test]
+fn a_duplicated_key_is_reported_at_its_second_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("dup.yaml");
+    std::fs::write(
+        &f,
+        "/**:\n  ros__parameters:\n    dwell_time_s: 1.0\n    hysteresis: 0.1\n    dwell_time_s: 2.0\n",
+    )
+    .unwrap();
+    let e = err_of(&["node", "--params-file", f.to_str().unwrap(), "--check"]);
+    assert!(
+        e.contains("dup.yaml:5") && e.contains("dwell_time_s") && e.contains("first at line 3"),
+        "{e}"
+    );
+    let rover = dir.path().join("rover.yaml");
+    let text = std::fs::read_to_string(Path::new(ROOT).join("config/rover.yaml")).unwrap();
+    let n = text.lines().count();
+    std::fs::write(&rover, format!("{text}gravity_mps2: 9.81\n")).unwrap();
+    let e = err_of(&[
+        "simulate",
+        "--rover",
+        rover.to_str().unwrap(),
+        "--duration",
+        "1",
+    ]);
+    assert!(
+        e.contains(&format!("rover.yaml:{}", n + 1)) && e.contains("gravity_mps2"),
+        "{e}"
+    );
+}

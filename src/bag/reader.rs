@@ -125,7 +125,7 @@ fn bag_files(path: &Path) -> Result<Vec<PathBuf>> {
     if yaml_path.is_file() {
         let text = crate::fsio::read_regular(&yaml_path)?;
         let doc: serde_yaml::Value =
-            serde_yaml::from_str(&text).map_err(|e| Error::yaml(&yaml_path, &e))?;
+            serde_yaml::from_str(&text).map_err(|e| Error::yaml_in(&yaml_path, &text, &e))?;
         let files = doc
             .get("rosbag2_bagfile_information")
             .and_then(|i| i.get("relative_file_paths"))

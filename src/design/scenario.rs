@@ -170,7 +170,8 @@ impl Scenario {
 
     /// Parses scenario YAML; `origin` names it in errors, `base` anchors relative soil paths.
     pub fn from_yaml_str(text: &str, origin: &Path, base: Option<&Path>) -> Result<Scenario> {
-        let spec: ScenarioFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        let spec: ScenarioFile =
+            serde_yaml::from_str(text).map_err(|e| Error::yaml_in(origin, text, &e))?;
         let in_file = |e: Error| Error::Config {
             file: origin.to_path_buf(),
             line: None,

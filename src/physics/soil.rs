@@ -125,7 +125,8 @@ impl Soil {
 
     /// Parses and validates soil YAML; `origin` names the source in errors.
     pub fn from_yaml_str(text: &str, origin: &Path) -> Result<Soil> {
-        let soil: Soil = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        let soil: Soil =
+            serde_yaml::from_str(text).map_err(|e| Error::yaml_in(origin, text, &e))?;
         soil.validate().map_err(|e| Error::Config {
             file: origin.to_path_buf(),
             line: None,

@@ -45,7 +45,8 @@ impl RoverConfig {
 
     /// Parses and validates; errors name the file, key and line.
     pub fn from_yaml_str(text: &str, origin: &Path) -> Result<RoverConfig> {
-        let cfg: RoverConfig = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        let cfg: RoverConfig =
+            serde_yaml::from_str(text).map_err(|e| Error::yaml_in(origin, text, &e))?;
         cfg.validate().map_err(|e| {
             let key = match &e {
                 Error::InvalidParameter { what, .. } => {

@@ -209,7 +209,8 @@ impl Terrain {
 
     /// Parses and validates a course (contiguous segments, valid profiles and soils).
     pub fn from_course_str(text: &str, origin: &Path) -> Result<Terrain> {
-        let spec: CourseSpec = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        let spec: CourseSpec =
+            serde_yaml::from_str(text).map_err(|e| Error::yaml_in(origin, text, &e))?;
         let cfg_err = |i: usize, msg: String| Error::Config {
             file: origin.to_path_buf(),
             line: line_of_nth(text, "start_m", i),

@@ -682,7 +682,7 @@ fn key_text(k: &Value) -> String {
 }
 
 fn apply_file(cfg: &mut NodeConfig, path: &Path, text: &str) -> Result<()> {
-    let doc: Value = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, &e))?;
+    let doc: Value = serde_yaml::from_str(text).map_err(|e| Error::yaml_in(path, text, &e))?;
     let cfg_err = |line: Option<usize>, msg: String| Error::Config {
         file: path.to_path_buf(),
         line,

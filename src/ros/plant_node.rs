@@ -194,7 +194,8 @@ impl GroundTruth {
     /// `points:` profiles use the ground's own slope).
     pub fn from_course_file(path: &Path) -> Result<GroundTruth> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        let spec: CourseSpec = serde_yaml::from_str(&text).map_err(|e| Error::yaml(path, &e))?;
+        let spec: CourseSpec =
+            serde_yaml::from_str(&text).map_err(|e| Error::yaml_in(path, &text, &e))?;
         let mut segments = Vec::new();
         for s in &spec.segments {
             let p = s.profile.trim();

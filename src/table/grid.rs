@@ -87,7 +87,8 @@ impl Grid {
 
     /// Parses and validates grid YAML; `origin` names the file in errors.
     pub fn from_yaml_str(text: &str, origin: &Path) -> Result<Grid> {
-        let grid: Grid = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        let grid: Grid =
+            serde_yaml::from_str(text).map_err(|e| Error::yaml_in(origin, text, &e))?;
         grid.validate().map_err(|e| Error::Config {
             file: origin.to_path_buf(),
             line: None,

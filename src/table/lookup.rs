@@ -206,7 +206,8 @@ impl Table {
             line: None,
             msg,
         };
-        let mut t: Table = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        let mut t: Table =
+            serde_yaml::from_str(text).map_err(|e| Error::yaml_in(origin, text, &e))?;
         if t.format != FORMAT {
             return Err(cfg(format!("format '{}' is not '{FORMAT}'", t.format)));
         }
