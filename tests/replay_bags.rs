@@ -292,7 +292,8 @@ fn replaying_the_replay_reproduces_it() {
         .stdout
         .clone();
     let r: Value = serde_json::from_slice(&out).unwrap();
-    assert_eq!(r["wheel_state_source"], "recorded");
+    // The loop closes on the plant by default; the recorded state is compared only.
+    assert_eq!(r["wheel_state_source"], "simulated");
     let rec = &r["recorded"];
     assert_eq!(rec["wheel_reconfig"]["recorded_messages"].as_u64(), Some(2));
     assert_eq!(

@@ -66,8 +66,13 @@ pub struct Args {
     /// plant_state rate, Hz.
     #[arg(long, default_value_t = 10.0)]
     pub plant_state_hz: f64,
-    /// Feed the simulated wheel state to the controller even when the bag recorded one.
+    /// Feed the bag's recorded wheel_state to the controller instead of the plant's own
+    /// (default: the loop closes on the simulated plant and the recorded state is only
+    /// compared); divergences of the recorded state are then warnings in the report.
     #[arg(long)]
+    pub recorded_wheel_state: bool,
+    /// The default (kept for old command lines): the controller sees the simulated plant.
+    #[arg(long, hide = true, conflicts_with = "recorded_wheel_state")]
     pub simulated_wheel_state: bool,
     /// Wheel radius at the start when the bag has no wheel_state, m.
     #[arg(long, default_value_t = 0.15)]
@@ -133,7 +138,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
             tick_hz,
             wheel_state_hz: a.wheel_state_hz,
             plant_state_hz: a.plant_state_hz,
-            use_recorded_wheel_state: !a.simulated_wheel_state,
+            use_recorded_wheel_state: a.recorded_wheel_state,
             initial_radius_m: a.initial_radius,
         },
         topics,

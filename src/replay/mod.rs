@@ -21,6 +21,7 @@
 pub mod ground;
 pub mod report;
 pub mod trace;
+pub mod wheel_watch;
 
 use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::sync::Arc;
@@ -37,6 +38,7 @@ use crate::table::{CandidateSimulator, OnDemand, OnDemandKey, Table, TerrainKind
 use ground::{Ground, GroundSpec};
 use report::*;
 use trace::Trace;
+use wheel_watch::RecordedWatch;
 
 /// Points kept per plot series.
 const PLOT_POINTS: usize = 4000;
@@ -268,6 +270,7 @@ pub struct Engine {
     rec_reconfig: Option<ReconfigComparison>,
     rec_pwm: Option<(PwmComparison, Rms)>,
     rec_ws: Option<(WheelStateComparison, Rms, Rms)>,
+    ws_watch: RecordedWatch,
     warnings: Vec<String>,
     plots: Plots,
     /// Recorded messages waiting for the events at their time.
@@ -344,6 +347,10 @@ impl Engine {
             rec_reconfig: None,
             rec_pwm: None,
             rec_ws: None,
+            ws_watch: RecordedWatch::new(cfg.use_recorded_wheel_state.then_some((
+                cfg.rover.actuator.rate_mps,
+                cfg.rover.actuator.radius_max_m - cfg.rover.actuator.radius_min_m,
+            ))),
             warnings: Vec::new(),
             plots: Plots::new(),
             pending: VecDeque::new(),
@@ -407,7 +414,7 @@ impl Engine {
                 break;
             };
             match p {
-                Recorded::WheelState(m, topic) => self.compare_wheel_state(&m, &topic),
+                Recorded::WheelState(m, topic) => self.compare_wheel_state(t, &m, &topic),
                 Recorded::Reconfig(m, topic) => self.compare_reconfig(t, &m, &topic),
                 Recorded::Pwm(m, topic) => self.compare_pwm(&m, &topic),
             }
@@ -695,6 +702,8 @@ impl Engine {
             });
         }
         self.commanded = Some((r, w, rc.source));
+        let t = self.secs(self.now_ns);
+        self.ws_watch.command(t, r);
         if let Some(p) = self.plant.as_mut() {
             if let Err(e) = p.command_wheel(r) {
                 let msg = format!("wheel command {r} m refused by the plant: {e}");
@@ -863,8 +872,10 @@ impl Engine {
         Ok(())
     }
 
-    fn compare_wheel_state(&mut self, msg: &WheelState, topic: &str) {
+    fn compare_wheel_state(&mut self, t_ns: u64, msg: &WheelState, topic: &str) {
+        let t = self.secs(t_ns);
         let sim = self.simulated_wheel_state();
+        let (mut worst_r, mut worst_w) = (None::<f64>, None::<f64>);
         let (cmp, om, rad) = self.rec_ws.get_or_insert_with(|| {
             (
                 WheelStateComparison {
@@ -887,12 +898,16 @@ impl Engine {
                 ) {
                     om.add(a - b);
                     cmp.compared_values += 1;
+                    worst_w = Some(worst_w.unwrap_or(0.0).max((a - b).abs()));
                 }
                 if let (Some(a), Some(b)) = (msg.radius_m.get(i), sim.radius_m.get(k)) {
                     rad.add(a - b);
+                    worst_r = Some(worst_r.unwrap_or(0.0).max((a - b).abs()));
                 }
             }
         }
+        let first_r = msg.radius_m.first().copied();
+        self.ws_watch.recorded(t, first_r, worst_r, worst_w);
     }
 
     /// A recorded wheel_reconfig, compared with the replay's commanded decision.
@@ -980,6 +995,11 @@ impl Engine {
             let t = self.secs(self.now_ns);
             self.close_stuck(since, t, why);
         }
+        let watched = std::mem::replace(&mut self.ws_watch, RecordedWatch::new(None)).finish();
+        for d in &watched.divergences {
+            let w = d.warning();
+            self.warn(&w);
+        }
         let stats = self.controller.stats().clone();
         let (metrics, mass, cg_gain, g) = match &self.plant {
             Some(p) => (
@@ -1004,6 +1024,12 @@ impl Engine {
                 c.max_abs_angular_velocity_difference_rad_s = om.max;
                 c.rms_radius_difference_m = rad.rms();
                 c.max_abs_radius_difference_m = rad.max;
+                c.max_abs_radius_difference_at_s = watched.max_abs_radius_difference_at_s;
+                c.max_abs_angular_velocity_difference_at_s =
+                    watched.max_abs_angular_velocity_difference_at_s;
+                c.radius_apart = watched.radius_apart;
+                c.angular_velocity_apart = watched.angular_velocity_apart;
+                c.divergences = watched.divergences;
                 c
             }),
         };

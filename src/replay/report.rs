@@ -77,6 +77,36 @@ pub struct WheelStateComparison {
     pub max_abs_angular_velocity_difference_rad_s: f64,
     pub rms_radius_difference_m: f64,
     pub max_abs_radius_difference_m: f64,
+    /// When the largest differences were recorded, seconds from the bag start.
+    pub max_abs_angular_velocity_difference_at_s: Option<f64>,
+    pub max_abs_radius_difference_at_s: Option<f64>,
+    /// Periods with the recorded radius more than 1 mm from the simulated one (at most 100).
+    pub radius_apart: Vec<ApartPeriod>,
+    /// Periods with a recorded wheel speed more than 0.5 rad/s from the simulated one.
+    pub angular_velocity_apart: Vec<ApartPeriod>,
+    /// With `--recorded-wheel-state` only: where the recorded state fed to the controller
+    /// did not follow the replay (each is also a warning).
+    pub divergences: Vec<Divergence>,
+}
+
+/// A period in which a recorded value stood apart from the simulated one.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct ApartPeriod {
+    pub start_s: f64,
+    pub end_s: f64,
+    pub max_abs_difference: f64,
+}
+
+/// The recorded wheel state diverging from what the replay commanded or simulated.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct Divergence {
+    /// `radius_not_following` (the recorded radius did not reach a command within the time
+    /// the actuator needs) or `speeds_apart` (recorded wheel speeds apart from the plant's
+    /// for over 1 s).
+    pub kind: String,
+    pub start_s: f64,
+    pub end_s: f64,
+    pub detail: String,
 }
 
 /// Comparisons against what the bag recorded (present only for recorded topics).
