@@ -52,7 +52,8 @@ pub enum Command {
     Record(record::Args),
 }
 
-/// Runs the command line and maps errors to exit codes (1: bad input or failed run).
+/// Runs the command line and maps errors to exit codes (1: bad input or failed run; 3:
+/// `replay --baseline` regression gate failed).
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     // Commands whose product is stdout end quietly on a closed pipe; the DDS commands keep
@@ -79,7 +80,13 @@ pub fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::FAILURE
+            if e.downcast_ref::<crate::replay::gate::GateFailed>()
+                .is_some()
+            {
+                ExitCode::from(crate::replay::gate::EXIT_GATE_FAILED)
+            } else {
+                ExitCode::FAILURE
+            }
         }
     }
 }

@@ -16,6 +16,8 @@ use super::output::{print_json, print_table};
 use crate::bag::replay::{replay, ReplayOptions, Topics};
 use crate::plant::RoverConfig;
 use crate::plot::{line_chart, panels, Panel, Series};
+use crate::replay::compare::Tolerances;
+use crate::replay::gate::{bag_name, Baseline, GateFailed, GateReport, Verdict};
 use crate::replay::report::ReplayReport;
 use crate::replay::{Plots, ReplayConfig};
 use crate::table::Table;
@@ -84,9 +86,25 @@ pub struct Args {
     /// is an error naming it (replay the parts on either side with --start/--end).
     #[arg(long)]
     pub max_gap: Option<f64>,
-    /// Print the report (or the folder summary) as one JSON object.
+    /// Print the report (or the folder summary) as one JSON object (with `--baseline`, its
+    /// `gate` member carries the comparison).
     #[arg(long)]
     pub json: bool,
+    /// Regression gate: compare each bag's report with a previous run's (a report `.json`,
+    /// a folder summary `.json`, or a folder of `NAME.json` reports as `--report DIR`
+    /// writes); exit code 3 when a metric leaves its tolerance or a bag has no baseline.
+    #[arg(long)]
+    pub baseline: Option<PathBuf>,
+    /// Tolerances over the defaults, e.g. `energy=5%,mean_slip=0.02,reconfigurations=0`
+    /// (`N%`: relative to the baseline; a plain number: absolute, in the metric's unit).
+    #[arg(long)]
+    pub tolerance: Option<String>,
+    /// JUnit XML file: one test case per bag, its failure text the diff.
+    #[arg(long)]
+    pub junit: Option<PathBuf>,
+    /// Bags replayed at once for a folder (default: all cores); results do not depend on it.
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
+    pub jobs: Option<u16>,
 }
 
 /// The folder summary.
@@ -98,6 +116,14 @@ struct Summary {
     total_reconfigurations: u64,
     total_stuck_events: usize,
     reports: Vec<serde_json::Value>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    gate: Option<GateReport>,
+}
+
+/// What the gate needs: the baseline (if any) and the tolerances.
+struct GateArgs {
+    baseline: Option<Baseline>,
+    tolerances: Tolerances,
 }
 
 /// Runs `replay`.
@@ -153,24 +179,162 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         max_gap_s: a.max_gap,
     };
     opts.config.validate()?;
+    let gate = GateArgs {
+        baseline: a.baseline.as_deref().map(load_baseline).transpose()?,
+        tolerances: Tolerances::default().with(a.tolerance.as_deref().unwrap_or(""))?,
+    };
+    anyhow::ensure!(
+        a.tolerance.is_none() || gate.baseline.is_some(),
+        "--tolerance needs --baseline (the run to compare with)"
+    );
     match bags_in_folder(&a.bag)? {
-        None => {
-            let report = one(
-                &a.bag,
-                &table,
-                &opts,
-                a.report.as_deref(),
-                a.plot.as_deref(),
-            )?;
-            if a.json {
-                print_json(&report)
-            } else {
-                print_report(&report);
-                Ok(())
-            }
-        }
-        Some(bags) => folder(a, &bags, &table, opts),
+        None => single(a, &table, &opts, &gate),
+        Some(bags) => folder(a, &bags, &table, opts, &gate),
     }
+}
+
+fn single(
+    a: &Args,
+    table: &Arc<Table>,
+    opts: &ReplayOptions,
+    gate: &GateArgs,
+) -> anyhow::Result<()> {
+    let result = one(&a.bag, table, opts, a.report.as_deref(), a.plot.as_deref());
+    let name = bag_name(&a.bag.display().to_string());
+    let value = match &result {
+        Ok(r) => Ok(serde_json::to_value(r)?),
+        Err(e) => Err(format!("{e:#}")),
+    };
+    let verdicts = judge(&[(name, value.clone())], gate, true, wants_gate(a));
+    let report = match result {
+        Ok(r) => r,
+        Err(e) => {
+            // The JUnit file still shows the failed replay.
+            if let (Some(g), Some(p)) = (&verdicts, &a.junit) {
+                crate::fsio::write_output(p, g.junit("wheel-reconfig replay").as_bytes())?;
+            }
+            return Err(e);
+        }
+    };
+    if a.json {
+        match &verdicts {
+            Some(g) => {
+                let mut v = value.unwrap_or_default();
+                if let Some(o) = v.as_object_mut() {
+                    o.insert("gate".into(), serde_json::to_value(g)?);
+                }
+                print_json(&v)?;
+            }
+            None => print_json(&report)?,
+        }
+    } else {
+        print_report(&report);
+        if let Some(g) = &verdicts {
+            print_gate(g, a);
+        }
+    }
+    finish_gate(a, verdicts.as_ref())
+}
+
+/// The verdicts of every bag when a baseline or a JUnit file is asked for.
+fn judge(
+    results: &[(String, Result<serde_json::Value, String>)],
+    gate: &GateArgs,
+    single_run: bool,
+    wanted: bool,
+) -> Option<GateReport> {
+    if !wanted {
+        return None;
+    }
+    let verdicts = results
+        .iter()
+        .map(|(name, r)| {
+            let now = r.as_ref().map_err(String::as_str);
+            match &gate.baseline {
+                Some(b) => Verdict::of(name, now, b.get(name, single_run), &gate.tolerances),
+                None => Verdict {
+                    bag: name.clone(),
+                    passed: now.is_ok(),
+                    error: now.err().map(|e| format!("replay failed: {e}")),
+                    metrics: Vec::new(),
+                },
+            }
+        })
+        .collect();
+    Some(GateReport::new(verdicts, gate.tolerances.clone()))
+}
+
+fn print_gate(g: &GateReport, a: &Args) {
+    let Some(base) = &a.baseline else {
+        return;
+    };
+    if g.passed {
+        println!(
+            "gate: {} bag(s) within the tolerances of {}",
+            g.bags,
+            base.display()
+        );
+    } else {
+        println!(
+            "gate: {} of {} bag(s) outside the tolerances of {}:",
+            g.failed,
+            g.bags,
+            base.display()
+        );
+        print_table(
+            &["bag", "metric", "baseline", "now", "limit", "result"],
+            &g.rows(false),
+        );
+    }
+}
+
+/// Writes the JUnit file and turns a failed gate into its exit code.
+fn finish_gate(a: &Args, g: Option<&GateReport>) -> anyhow::Result<()> {
+    let Some(g) = g else {
+        return Ok(());
+    };
+    if let Some(p) = &a.junit {
+        crate::fsio::write_output(p, g.junit("wheel-reconfig replay").as_bytes())?;
+    }
+    if a.baseline.is_some() && !g.passed {
+        return Err(GateFailed {
+            failed: g.failed,
+            bags: g.bags,
+        }
+        .into());
+    }
+    Ok(())
+}
+
+/// Reads a baseline: a report or folder summary `.json`, or a folder of `NAME.json`.
+fn load_baseline(path: &Path) -> anyhow::Result<Baseline> {
+    let parse = |p: &Path| -> anyhow::Result<serde_json::Value> {
+        let text = crate::fsio::read_regular(p)?;
+        serde_json::from_str(&text).with_context(|| format!("baseline {}: not JSON", p.display()))
+    };
+    let mut b = Baseline::default();
+    let md = std::fs::metadata(path).map_err(|e| crate::Error::io(path, e))?;
+    if md.is_dir() {
+        let mut files: Vec<PathBuf> = std::fs::read_dir(path)
+            .map_err(|e| crate::Error::io(path, e))?
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "json") && p.is_file())
+            .collect();
+        files.sort();
+        for f in &files {
+            let name = bag_name(&f.display().to_string());
+            b.add(Some(&name), parse(f)?);
+        }
+        anyhow::ensure!(
+            !b.0.is_empty(),
+            "baseline {}: no report .json in the folder",
+            path.display()
+        );
+    } else {
+        b.add(None, parse(path)?);
+    }
+    Ok(b)
 }
 
 /// Refuses outputs that would destroy an input or each other, and an input that is no bag.
@@ -184,10 +348,12 @@ fn check_paths(a: &Args) -> anyhow::Result<()> {
     let mut inputs: Vec<(&str, &Path)> = vec![("BAG", &a.bag), ("--table", &a.table)];
     inputs.extend(a.rover.as_deref().map(|p| ("--rover", p)));
     inputs.extend(a.params_file.as_deref().map(|p| ("--params-file", p)));
+    inputs.extend(a.baseline.as_deref().map(|p| ("--baseline", p)));
     let mut outputs: Vec<(&str, &Path)> = Vec::new();
     outputs.extend(a.out.as_deref().map(|p| ("--out", p)));
     outputs.extend(a.report.as_deref().map(|p| ("--report", p)));
     outputs.extend(a.plot.as_deref().map(|p| ("--plot", p)));
+    outputs.extend(a.junit.as_deref().map(|p| ("--junit", p)));
     crate::fsio::check_outputs(&inputs, &outputs)?;
     if md.is_dir() {
         // An output inside the bag folder would become part of the bag.
@@ -231,11 +397,51 @@ fn folder(
     a: &Args,
     bags: &[PathBuf],
     table: &Arc<Table>,
-    opts: ReplayOptions,
+    mut opts: ReplayOptions,
+    gate: &GateArgs,
 ) -> anyhow::Result<()> {
+    let names: Vec<String> = bags
+        .iter()
+        .map(|b| bag_name(&b.display().to_string()))
+        .collect();
+    // Per-bag outputs are named after the bag: two bags of one name would overwrite.
+    for (i, n) in names.iter().enumerate() {
+        if let Some(j) = names.iter().skip(i + 1).position(|m| m == n) {
+            anyhow::bail!(
+                "{} and {} have the same name '{n}': their outputs would overwrite each other; \
+                 rename one",
+                bags[i].display(),
+                bags[i + 1 + j].display()
+            );
+        }
+    }
     for d in [&a.out, &a.report, &a.plot].into_iter().flatten() {
         std::fs::create_dir_all(d).with_context(|| format!("cannot create {}", d.display()))?;
     }
+    let jobs = a
+        .jobs
+        .map(usize::from)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    // One progress bar per bag would interleave.
+    opts.progress &= jobs == 1;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .context("cannot start the replay threads")?;
+    let results: Vec<Result<ReplayReport, String>> = pool.install(|| {
+        use rayon::prelude::*;
+        bags.par_iter()
+            .zip(names.par_iter())
+            .map(|(bag, name)| {
+                let mut o = opts.clone();
+                o.out = a.out.as_ref().map(|d| d.join(format!("{name}.mcap")));
+                let report = a.report.as_ref().map(|d| d.join(format!("{name}.json")));
+                let plot = a.plot.as_ref().map(|d| d.join(name));
+                one(bag, table, &o, report.as_deref(), plot.as_deref())
+                    .map_err(|e| format!("{e:#}"))
+            })
+            .collect()
+    });
     let mut summary = Summary {
         bags: bags.len(),
         failed: 0,
@@ -243,24 +449,18 @@ fn folder(
         total_reconfigurations: 0,
         total_stuck_events: 0,
         reports: Vec::new(),
+        gate: None,
     };
     let mut rows = Vec::new();
-    for bag in bags {
-        let name = bag
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "bag".into());
-        let mut o = opts.clone();
-        o.out = a.out.as_ref().map(|d| d.join(format!("{name}.mcap")));
-        let report = a.report.as_ref().map(|d| d.join(format!("{name}.json")));
-        let plot = a.plot.as_ref().map(|d| d.join(&name));
-        match one(bag, table, &o, report.as_deref(), plot.as_deref()) {
+    let mut judged = Vec::new();
+    for ((bag, name), result) in bags.iter().zip(&names).zip(results) {
+        match result {
             Ok(r) => {
                 summary.total_energy_j += r.energy_j;
                 summary.total_reconfigurations += r.reconfiguration_count;
                 summary.total_stuck_events += r.stuck_events.len();
                 rows.push(vec![
-                    name,
+                    name.clone(),
                     format!("{:.1}", r.simulated_s),
                     format!("{:.1}", r.energy_j),
                     r.reconfiguration_count.to_string(),
@@ -272,24 +472,28 @@ fn folder(
                     }
                     .into(),
                 ]);
-                summary.reports.push(serde_json::to_value(&r)?);
+                let v = serde_json::to_value(&r)?;
+                judged.push((name.clone(), Ok(v.clone())));
+                summary.reports.push(v);
             }
             Err(e) => {
                 summary.failed += 1;
                 rows.push(vec![
-                    name,
+                    name.clone(),
                     "-".into(),
                     "-".into(),
                     "-".into(),
                     "-".into(),
-                    format!("error: {e:#}"),
+                    format!("error: {e}"),
                 ]);
                 summary
                     .reports
-                    .push(serde_json::json!({"bag": bag.display().to_string(), "error": format!("{e:#}")}));
+                    .push(serde_json::json!({"bag": bag.display().to_string(), "error": e}));
+                judged.push((name.clone(), Err(e)));
             }
         }
     }
+    summary.gate = judge(&judged, gate, false, wants_gate(a));
     if a.json {
         print_json(&summary)?;
     } else {
@@ -304,14 +508,22 @@ fn folder(
             ],
             &rows,
         );
+        if let Some(g) = &summary.gate {
+            print_gate(g, a);
+        }
     }
+    let gated = finish_gate(a, summary.gate.as_ref());
     anyhow::ensure!(
         summary.failed == 0,
         "{} of {} bags failed",
         summary.failed,
         summary.bags
     );
-    Ok(())
+    gated
+}
+
+fn wants_gate(a: &Args) -> bool {
+    a.baseline.is_some() || a.junit.is_some()
 }
 
 /// `Some(bags)` when `path` is a folder of bags rather than one bag.

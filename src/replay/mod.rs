@@ -18,6 +18,8 @@
 //! wheel); other names map by position modulo 3. Duty commands for one plant wheel are
 //! averaged over the names that map to it.
 
+pub mod compare;
+pub mod gate;
 pub mod ground;
 pub mod report;
 pub mod trace;
