@@ -232,14 +232,76 @@ fn jobs_do_not_change_the_results() {
     assert!(trees[0] == trees[1], "--jobs 1 and --jobs 2 differ");
 }
 
-/// The committed baseline (`baseline/`, regenerated with
-/// `cargo run --release -- replay bags/ --report baseline/`) gates the shipped bags.
+/// The README's CI jobs (GitHub Actions and GitLab) are valid YAML and their replay command,
+/// run as written from a checkout, passes against the committed baseline (`baseline/`,
+/// regenerated with `cargo run --release -- replay bags/ --report baseline/`) and leaves the
+/// JUnit file and plots it publishes.
 #[test]
-fn committed_baseline_gates_the_shipped_bags() {
-    let (code, out) = replay(&["bags/", "--baseline", "baseline/"]);
+fn readme_ci_jobs_gate_the_shipped_bags_against_the_committed_baseline() {
+    let readme = std::fs::read_to_string(format!("{ROOT}/README.md")).unwrap();
+    let section = readme
+        .split("## Replay in CI")
+        .nth(1)
+        .unwrap()
+        .split("\n## ")
+        .next()
+        .unwrap();
+    let blocks: Vec<&str> = section
+        .split("```yaml\n")
+        .skip(1)
+        .map(|b| b.split("```").next().unwrap())
+        .collect();
+    assert_eq!(blocks.len(), 2, "GitHub Actions and GitLab jobs");
+    let mut commands = Vec::new();
+    for b in &blocks {
+        let y: serde_yaml::Value = serde_yaml::from_str(b).unwrap();
+        let text = serde_yaml::to_string(&y).unwrap();
+        assert!(text.contains("replay-junit.xml"), "{text}");
+        // the folded (>-) replay command
+        fn find(v: &serde_yaml::Value, out: &mut Vec<String>) {
+            match v {
+                serde_yaml::Value::String(s) if s.contains("wheel-reconfig replay") => {
+                    out.push(s.clone())
+                }
+                serde_yaml::Value::Sequence(a) => a.iter().for_each(|x| find(x, out)),
+                serde_yaml::Value::Mapping(m) => m.values().for_each(|x| find(x, out)),
+                _ => {}
+            }
+        }
+        find(&y, &mut commands);
+    }
+    assert_eq!(commands.len(), 2, "{commands:?}");
+    assert_eq!(commands[0], commands[1], "both jobs run the same gate");
+    let words: Vec<&str> = commands[0].split_whitespace().collect();
+    assert_eq!(words[..2], ["./target/release/wheel-reconfig", "replay"]);
+    // A checkout: the bags, baseline and config it reads; outputs land beside them.
+    let dir = tempfile::tempdir().unwrap();
+    for d in ["bags", "baseline", "config"] {
+        std::os::unix::fs::symlink(format!("{ROOT}/{d}"), dir.path().join(d)).unwrap();
+    }
+    let out = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(dir.path())
+        .args(&words[1..])
+        .output()
+        .unwrap();
     assert_eq!(
-        code, 0,
+        out.status.code(),
+        Some(0),
         "the shipped bags left the committed baseline's tolerances; if the change is \
-         intended, regenerate it: cargo run --release -- replay bags/ --report baseline/\n{out}"
+         intended, regenerate it: rm -rf baseline && cargo run --release -- replay bags/ \
+         --report baseline/\n{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
     );
+    let x = junit(&dir.path().join("replay-junit.xml"));
+    let baseline_files = std::fs::read_dir(format!("{ROOT}/baseline"))
+        .unwrap()
+        .count();
+    assert_eq!(x["tests"].as_u64(), Some(baseline_files as u64));
+    assert_eq!(x["failures"].as_u64(), Some(0));
+    assert!(dir
+        .path()
+        .join("replay-out/plots/mixed_traverse/slip.svg")
+        .exists());
 }
