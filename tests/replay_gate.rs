@@ -180,6 +180,13 @@ fn gate_passes_on_its_own_baseline_and_names_a_perturbed_metric() {
         "{out}"
     );
 
+    // The baseline is an input: a report folder on top of it is refused, nothing written.
+    let before = std::fs::read(&f).unwrap();
+    let (code, out) = replay(&[s(&bags), "--baseline", s(&base), "--report", s(&base)]);
+    assert_eq!(code, 1);
+    assert!(out.contains("--report") && out.contains("--baseline"), "{out}");
+    assert_eq!(std::fs::read(&f).unwrap(), before);
+
     // A bag without a baseline fails the gate.
     std::fs::remove_file(base.join("clay.json")).unwrap();
     std::fs::remove_file(&f).unwrap();
