@@ -10,8 +10,8 @@
 
 pub mod clock;
 pub mod dds;
-pub mod interface;
 pub mod names;
+pub mod interface;
 pub mod node;
 pub mod param_services;
 pub mod params;
