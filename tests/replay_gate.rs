@@ -184,7 +184,10 @@ fn gate_passes_on_its_own_baseline_and_names_a_perturbed_metric() {
     let before = std::fs::read(&f).unwrap();
     let (code, out) = replay(&[s(&bags), "--baseline", s(&base), "--report", s(&base)]);
     assert_eq!(code, 1);
-    assert!(out.contains("--report") && out.contains("--baseline"), "{out}");
+    assert!(
+        out.contains("--report") && out.contains("--baseline"),
+        "{out}"
+    );
     assert_eq!(std::fs::read(&f).unwrap(), before);
 
     // A bag without a baseline fails the gate.
