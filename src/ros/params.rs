@@ -15,6 +15,7 @@ use std::path::{Path, PathBuf};
 use serde_yaml::Value;
 
 pub use super::names::{domain_id_from, parse_ros_args, resolve, split_args, RosArgs};
+use super::interface;
 use super::names::{split_node_prefix, NodeNames};
 use crate::control::{ControllerParams, StaleAction};
 use crate::error::{Error, Result};
@@ -614,11 +615,11 @@ pub fn load(extra_files: &[PathBuf], args: &RosArgs, domain: Option<&str>) -> Re
         cfg.set_checked(name, &v, &at)?;
     }
     cfg.topics = Topics {
-        terrain_class: names.topic("terrain_class")?,
-        wheel_state: names.topic("wheel_state")?,
-        wheel_reconfig: names.topic("wheel_reconfig")?,
-        pwm_setpoint: names.topic("pwm_setpoint")?,
-        diagnostics: names.topic("/diagnostics")?,
+        terrain_class: names.topic(interface::TERRAIN_CLASS.name)?,
+        wheel_state: names.topic(interface::WHEEL_STATE.name)?,
+        wheel_reconfig: names.topic(interface::WHEEL_RECONFIG.name)?,
+        pwm_setpoint: names.topic(interface::PWM_SETPOINT.name)?,
+        diagnostics: names.topic(interface::DIAGNOSTICS.name)?,
     };
     cfg.controller.validate()?;
     Ok(cfg)
