@@ -150,12 +150,42 @@ fn text_output_names_topics_and_counts() {
         .unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
+    // `ros2 bag info`'s fields, in its order, then ours.
+    let labels: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.starts_with(' ') && !l.is_empty())
+        .filter_map(|l| l.split(':').next())
+        .collect();
+    assert_eq!(
+        labels,
+        [
+            "Files",
+            "Bag size",
+            "Storage id",
+            "ROS Distro",
+            "Duration",
+            "Start",
+            "End",
+            "Messages",
+            "Topic information",
+            "Compression",
+            "Exact size"
+        ],
+        "{text}"
+    );
+    assert!(text.contains("\nFiles:             talker.mcap\n"), "{text}");
+    assert!(text.contains("Storage id:        mcap\n"), "{text}");
+    // Version 4 metadata has no ros_distro: rosbag2 prints "unknown".
+    assert!(text.contains("ROS Distro:        unknown\n"), "{text}");
+    // 4531096768 ns from the first to the last message (metadata.yaml's duration).
+    assert!(text.contains("Duration:          4.531s\n"), "{text}");
     assert!(text.contains("Messages:          20"), "{text}");
     assert!(text.contains("Compression:       zstd"), "{text}");
-    let line = text.lines().find(|l| l.starts_with("/rosout")).unwrap();
     assert!(
-        line.contains("rcl_interfaces/msg/Log") && line.contains(" 10 "),
-        "{line}"
+        text.contains(
+            "Topic: /rosout | Type: rcl_interfaces/msg/Log | Count: 10 | Serialization Format: cdr"
+        ),
+        "{text}"
     );
 }
 

@@ -1,5 +1,5 @@
-//! `bag info`: what `ros2 bag info` shows (files, size, duration, start/end, message
-//! count, compression, and per topic name, type, format, count and QoS). Counts and times
+//! `bag info`: what `ros2 bag info` shows (files, size, storage id, ROS distro, duration,
+//! start/end, message count, compression, and per topic name, type, format, count and QoS). Counts and times
 //! come from reading every message (which also checks every chunk), not from the summary's
 //! statistics, which some writers omit.
 
@@ -9,15 +9,20 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-/// One `.mcap` file of a bag.
+/// One storage file of a bag.
 #[derive(Debug, Clone, Serialize)]
 pub struct FileInfo {
     pub path: String,
     pub size_bytes: u64,
+    /// `mcap` or `sqlite3`.
+    pub storage_id: String,
+    /// `zstd` when the whole file is compressed (rosbag2 FILE compression).
+    pub file_compression: Option<String>,
+    /// MCAP header profile (empty for sqlite3).
     pub profile: String,
     pub library: String,
     pub chunk_count: usize,
-    /// Chunk compressions used (`none`, `zstd`, `lz4`).
+    /// Chunk compressions used (`none`, `zstd`, `lz4`; empty for sqlite3).
     pub compression: Vec<String>,
 }
 
@@ -41,6 +46,12 @@ pub struct BagInfo {
     pub path: String,
     pub files: Vec<FileInfo>,
     pub size_bytes: u64,
+    /// `mcap`, `sqlite3` (or both, comma-separated, for a mixed folder).
+    pub storage_id: String,
+    /// The ROS distribution that recorded the bag, if the bag says.
+    pub ros_distro: Option<String>,
+    /// `metadata.yaml` version of a bag folder that has one.
+    pub metadata_version: Option<u64>,
     pub message_count: u64,
     pub start_time_ns: Option<u64>,
     pub end_time_ns: Option<u64>,
@@ -72,19 +83,28 @@ pub fn info(path: impl AsRef<Path>) -> Result<BagInfo> {
         start = Some(start.map_or(m.log_time_ns, |s| s.min(m.log_time_ns)));
         end = Some(end.map_or(m.log_time_ns, |e| e.max(m.log_time_ns)));
     }
-    let compressions = reader.chunk_compressions();
     let mut files = Vec::new();
     let mut all_comp = std::collections::BTreeSet::new();
-    for ((p, size, profile, library), comp) in reader.file_headers().into_iter().zip(compressions) {
-        let set: std::collections::BTreeSet<String> =
-            comp.iter().map(|c| compression_name(c)).collect();
+    let mut storages = std::collections::BTreeSet::new();
+    for d in reader.file_details() {
+        let set: std::collections::BTreeSet<String> = d
+            .chunk_compressions
+            .iter()
+            .map(|c| compression_name(c))
+            .collect();
         all_comp.extend(set.iter().cloned());
+        if let Some(c) = d.file_compression {
+            all_comp.insert(format!("{c} (file)"));
+        }
+        storages.insert(d.storage_id);
         files.push(FileInfo {
-            path: p.display().to_string(),
-            size_bytes: size,
-            profile,
-            library,
-            chunk_count: comp.len(),
+            path: d.path.display().to_string(),
+            size_bytes: d.size,
+            storage_id: d.storage_id.into(),
+            file_compression: d.file_compression.map(str::to_string),
+            profile: d.profile,
+            library: d.library,
+            chunk_count: d.chunk_compressions.len(),
             compression: set.into_iter().collect(),
         });
     }
@@ -113,6 +133,9 @@ pub fn info(path: impl AsRef<Path>) -> Result<BagInfo> {
         path: path.display().to_string(),
         size_bytes: files.iter().map(|f| f.size_bytes).sum(),
         files,
+        storage_id: storages.into_iter().collect::<Vec<_>>().join(","),
+        ros_distro: reader.ros_distro().map(str::to_string),
+        metadata_version: reader.metadata().map(|m| m.version),
         message_count: total,
         start_time_ns: start,
         end_time_ns: end,

@@ -1,14 +1,18 @@
-//! rosbag2 MCAP bags on the `mcap` crate: [`BagReader`] (a `.mcap` file or a rosbag2 directory
-//! of split files, messages in log-time order, bounded memory), [`BagWriter`] (profile `ros2`,
+//! rosbag2 bags: [`BagReader`] (a `.mcap` or sqlite3 `.db3` file, plain or FILE-compressed with
+//! zstd, or a rosbag2 directory of split files with `metadata.yaml` versions 4–9; messages in
+//! log-time order, bounded memory), [`BagWriter`] (profile `ros2`,
 //! `ros2msg` schemas, `cdr` messages, QoS metadata, zstd chunks, summary, atomic and
 //! deterministic output), [`info`] (what `wheel-reconfig bag info` prints) and
 //! [`recover::recover`] (a valid bag from a truncated one).
 
+mod file_compression;
 mod info;
+pub mod metadata;
 mod qos;
 mod reader;
 pub mod recover;
 pub mod replay;
+mod sqlite;
 mod writer;
 
 pub use info::{info, BagInfo, FileInfo, TopicInfo};

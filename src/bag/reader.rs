@@ -1,8 +1,12 @@
-//! Reading rosbag2 MCAP: one `.mcap` file or a rosbag2 directory (`metadata.yaml` listing
-//! split files). Messages come in log-time order through the mcap crate's indexed reader,
+//! Reading rosbag2 bags: one `.mcap` or `.db3` file (either may be FILE-compressed with
+//! zstd) or a rosbag2 directory (`metadata.yaml` listing split files). The sqlite3 storage
+//! lives in [`super::sqlite`]; MCAP here. Messages come in log-time order through the mcap crate's indexed reader,
 //! one chunk in memory at a time per file (memory does not grow with bag length); every
 //! chunk's CRC is checked, so a corrupt chunk is an error naming the file, not bad data.
 
+use super::file_compression::{self, Decompressed};
+use super::metadata::Rosbag2Metadata;
+use super::sqlite::{self, DbFile, DbTopic};
 use super::{bag_error, MESSAGE_ENCODING, PROFILE, SCHEMA_ENCODING};
 use crate::error::{Error, Result};
 use crate::msgs::{decode_payload, RosMessage};
@@ -87,13 +91,27 @@ struct McapFile {
     chunk_buf: Vec<u8>,
 }
 
-/// A rosbag2 MCAP bag opened for reading.
+/// One storage file as `bag info` describes it.
+pub(crate) struct FileDetails {
+    pub path: PathBuf,
+    pub size: u64,
+    pub storage_id: &'static str,
+    pub profile: String,
+    pub library: String,
+    /// Per MCAP chunk (`""` = none); empty for sqlite3.
+    pub chunk_compressions: Vec<String>,
+    pub file_compression: Option<&'static str>,
+}
+
+/// A rosbag2 bag (MCAP or sqlite3 storage) opened for reading.
 pub struct BagReader {
     root: PathBuf,
-    files: Vec<McapFile>,
+    files: Vec<StorageFile>,
     channels: Vec<ChannelInfo>,
     warnings: Vec<String>,
     rosbag2_metadata: Option<String>,
+    metadata: Option<Rosbag2Metadata>,
+    ros_distro: Option<String>,
     heads: Vec<Option<BagMessage>>,
     started: bool,
 }
@@ -108,39 +126,29 @@ fn mcap_err(path: &Path, what: &str, e: mcap::McapError) -> Error {
     bag_error(path, format!("{what}: {e}"))
 }
 
-/// Lists the `.mcap` files of a bag path: the file itself, or a directory's
-/// `metadata.yaml` `relative_file_paths` (all `*.mcap` files, sorted, without one).
-fn bag_files(path: &Path) -> Result<Vec<PathBuf>> {
+/// Storage file extensions of a rosbag2 folder without `metadata.yaml`.
+const STORAGE_SUFFIXES: [&str; 4] = [".mcap", ".db3", ".mcap.zstd", ".db3.zstd"];
+
+/// Lists the storage files of a bag path: the file itself, or a directory's
+/// `metadata.yaml` `relative_file_paths` (all `*.mcap`/`*.db3` files, plain or `.zstd`,
+/// sorted, without one), with the parsed `metadata.yaml` if there is one.
+fn bag_files(path: &Path) -> Result<(Vec<PathBuf>, Option<Rosbag2Metadata>)> {
     let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
     if meta.is_file() {
-        return Ok(vec![path.to_path_buf()]);
+        return Ok((vec![path.to_path_buf()], None));
     }
     if !meta.is_dir() {
         return Err(bag_error(
             path,
-            "is not a bag: give a .mcap file or a rosbag2 folder (this is a device, FIFO or socket)",
+            "is not a bag: give a .mcap or .db3 file or a rosbag2 folder (this is a device, FIFO or socket)",
         ));
     }
     let yaml_path = path.join("metadata.yaml");
     if yaml_path.is_file() {
         let text = crate::fsio::read_regular(&yaml_path)?;
-        let doc: serde_yaml::Value =
-            serde_yaml::from_str(&text).map_err(|e| Error::yaml_in(&yaml_path, &text, &e))?;
-        let files = doc
-            .get("rosbag2_bagfile_information")
-            .and_then(|i| i.get("relative_file_paths"))
-            .and_then(|f| f.as_sequence())
-            .ok_or_else(|| {
-                bag_error(
-                    &yaml_path,
-                    "no rosbag2_bagfile_information.relative_file_paths list",
-                )
-            })?;
+        let doc = Rosbag2Metadata::parse(&yaml_path, &text)?;
         let mut out = Vec::new();
-        for f in files {
-            let name = f.as_str().ok_or_else(|| {
-                bag_error(&yaml_path, "relative_file_paths entry is not a string")
-            })?;
+        for name in &doc.relative_file_paths {
             let p = path.join(name);
             if !p.exists() {
                 return Err(bag_error(&p, "listed in metadata.yaml but missing"));
@@ -157,12 +165,15 @@ fn bag_files(path: &Path) -> Result<Vec<PathBuf>> {
         if out.is_empty() {
             return Err(bag_error(&yaml_path, "relative_file_paths is empty"));
         }
-        return Ok(out);
+        return Ok((out, Some(doc)));
     }
     let mut out: Vec<PathBuf> = std::fs::read_dir(path)
         .map_err(|e| Error::io(path, e))?
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .filter(|p| {
+            let name = p.file_name().map(|n| n.to_string_lossy().into_owned());
+            name.is_some_and(|n| STORAGE_SUFFIXES.iter().any(|s| n.ends_with(s)))
+        })
         .collect();
     out.sort();
     // Symlinks to one file count once; a FIFO or device would block the read.
@@ -177,10 +188,10 @@ fn bag_files(path: &Path) -> Result<Vec<PathBuf>> {
     if out.is_empty() {
         return Err(bag_error(
             path,
-            "directory has neither metadata.yaml nor .mcap files",
+            "directory has neither metadata.yaml nor .mcap/.db3 files",
         ));
     }
-    Ok(out)
+    Ok((out, None))
 }
 
 fn channel_problem(c: &mcap::Channel<'_>) -> Option<String> {
@@ -210,8 +221,10 @@ fn channel_problem(c: &mcap::Channel<'_>) -> Option<String> {
 }
 
 impl McapFile {
-    fn open(path: &Path) -> Result<Self> {
-        let mut file = File::open(path).map_err(|e| Error::io(path, e))?;
+    /// Opens the MCAP file at `read` (the file itself or its decompressed copy); errors
+    /// name `path`.
+    fn open(read: &Path, path: &Path) -> Result<Self> {
+        let mut file = File::open(read).map_err(|e| Error::io(path, e))?;
         let size = file.metadata().map_err(|e| Error::io(path, e))?.len();
         if size == 0 {
             return Err(bag_error(path, "empty file (0 bytes), not an MCAP bag"));
@@ -508,20 +521,143 @@ fn parse_header(head: &[u8]) -> Option<(String, String)> {
     }
 }
 
+/// The storage of one file of a bag.
+enum Storage {
+    Mcap(McapFile),
+    Sqlite(DbFile),
+}
+
+/// One storage file of a bag: what it is on disk and how it is read.
+struct StorageFile {
+    /// The file as listed (e.g. `bag_0.db3.zstd`).
+    path: PathBuf,
+    /// Its size on disk.
+    size: u64,
+    /// `mcap` or `sqlite3`.
+    storage_id: &'static str,
+    /// `zstd` when the file was FILE-compressed.
+    file_compression: Option<&'static str>,
+    storage: Storage,
+    /// The decompressed copy read instead of `path`, removed with the reader.
+    _decompressed: Option<Decompressed>,
+}
+
+impl StorageFile {
+    /// Opens `path`, recognising MCAP, SQLite and zstd-compressed (either) by their first bytes.
+    fn open(path: &Path) -> Result<Self> {
+        let size = std::fs::metadata(path)
+            .map_err(|e| Error::io(path, e))?
+            .len();
+        if size == 0 {
+            return Err(bag_error(path, "empty file (0 bytes), not a bag"));
+        }
+        let (decompressed, file_compression) =
+            if file_compression::starts_with(path, file_compression::ZSTD_MAGIC)? {
+                (Some(file_compression::decompress(path)?), Some("zstd"))
+            } else {
+                (None, None)
+            };
+        let read = decompressed
+            .as_ref()
+            .map_or(path, |d| d.temp.as_ref() as &Path);
+        let (storage, storage_id) = if file_compression::starts_with(read, sqlite::MAGIC)? {
+            (Storage::Sqlite(DbFile::open_as(read, path)?), "sqlite3")
+        } else {
+            (Storage::Mcap(McapFile::open(read, path)?), "mcap")
+        };
+        Ok(StorageFile {
+            path: path.to_path_buf(),
+            size,
+            storage_id,
+            file_compression,
+            storage,
+            _decompressed: decompressed,
+        })
+    }
+
+    fn next_message(&mut self) -> Result<Option<BagMessage>> {
+        match &mut self.storage {
+            Storage::Mcap(f) => f.next_message(),
+            Storage::Sqlite(f) => f.next_message(),
+        }
+    }
+
+    fn start(&mut self) -> Result<()> {
+        match &mut self.storage {
+            Storage::Mcap(f) => f.start(),
+            Storage::Sqlite(_) => Ok(()),
+        }
+    }
+}
+
+fn db_channel(t: &DbTopic) -> ChannelInfo {
+    let problem = if t.serialization_format != MESSAGE_ENCODING {
+        Some(format!(
+            "serialization format '{}' is not '{MESSAGE_ENCODING}'",
+            t.serialization_format
+        ))
+    } else {
+        let parts: Vec<&str> = t.ros_type.split('/').collect();
+        (parts.len() != 3 || parts.iter().any(|p| p.is_empty()))
+            .then(|| format!("type '{}' is not pkg/msg/Type", t.ros_type))
+    };
+    ChannelInfo {
+        topic: t.name.clone(),
+        ros_type: t.ros_type.clone(),
+        message_encoding: t.serialization_format.clone(),
+        schema_encoding: if t.schema_text.is_some() {
+            SCHEMA_ENCODING.into()
+        } else {
+            String::new()
+        },
+        schema_text: t.schema_text.clone().unwrap_or_default(),
+        offered_qos_profiles: t.offered_qos_profiles.clone(),
+        problem,
+    }
+}
+
 impl BagReader {
-    /// Opens a `.mcap` file or a rosbag2 bag directory. Every file must have a valid summary
+    /// Opens a bag: a `.mcap` or `.db3` file (plain or FILE-compressed with zstd), or a
+    /// rosbag2 bag directory of split files. Every MCAP file must have a valid summary
     /// (footer, channels, chunk indexes); channels that are not ROS 2 CDR are reported in
     /// [`BagReader::warnings`] and their messages are still yielded as raw bytes.
     pub fn open(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
+        let (paths, metadata) = bag_files(path)?;
         let mut files = Vec::new();
-        for p in bag_files(path)? {
-            files.push(McapFile::open(&p)?);
+        for p in paths {
+            files.push(StorageFile::open(&p)?);
         }
         let mut warnings = Vec::new();
         let mut by_topic: BTreeMap<String, ChannelInfo> = BTreeMap::new();
         let mut rosbag2_metadata = None;
-        for f in &mut files {
+        let mut ros_distro = metadata.as_ref().and_then(|m| m.ros_distro.clone());
+        for sf in &mut files {
+            let f = match &mut sf.storage {
+                Storage::Mcap(f) => f,
+                Storage::Sqlite(db) => {
+                    if rosbag2_metadata.is_none() {
+                        rosbag2_metadata = db.metadata.clone();
+                    }
+                    if ros_distro.is_none() {
+                        ros_distro = db.ros_distro.clone();
+                    }
+                    for (_, t) in &db.topics {
+                        if by_topic.contains_key(&t.name) {
+                            continue;
+                        }
+                        let c = db_channel(t);
+                        if let Some(p) = &c.problem {
+                            warnings.push(format!(
+                                "topic {}: {p}; its messages cannot be decoded",
+                                t.name
+                            ));
+                        }
+                        by_topic.insert(t.name.clone(), c);
+                    }
+                    continue;
+                }
+            };
             if f.profile != PROFILE {
                 warnings.push(format!(
                     "{}: MCAP profile is '{}', not '{PROFILE}'",
@@ -569,6 +705,12 @@ impl BagReader {
                 );
             }
         }
+        if ros_distro.is_none() {
+            ros_distro = rosbag2_metadata
+                .as_deref()
+                .and_then(|t| Rosbag2Metadata::parse(path, t).ok())
+                .and_then(|m| m.ros_distro);
+        }
         let n = files.len();
         Ok(BagReader {
             root: path.to_path_buf(),
@@ -576,6 +718,8 @@ impl BagReader {
             channels: by_topic.into_values().collect(),
             warnings,
             rosbag2_metadata,
+            metadata,
+            ros_distro,
             heads: vec![None; n],
             started: false,
         })
@@ -586,31 +730,50 @@ impl BagReader {
         &self.root
     }
 
-    /// The `.mcap` files, in bag order.
+    /// The storage files, in bag order.
     pub fn files(&self) -> Vec<&Path> {
         self.files.iter().map(|f| f.path.as_path()).collect()
     }
 
-    /// Per file: path, size in bytes, header profile and library.
-    pub(crate) fn file_headers(&self) -> Vec<(PathBuf, u64, String, String)> {
-        self.files
-            .iter()
-            .map(|f| (f.path.clone(), f.size, f.profile.clone(), f.library.clone()))
-            .collect()
-    }
-
-    /// Chunk compression of every file's chunks (`""` = none).
-    pub(crate) fn chunk_compressions(&self) -> Vec<Vec<String>> {
+    /// Per file: path, size, storage, MCAP header and compression.
+    pub(crate) fn file_details(&self) -> Vec<FileDetails> {
         self.files
             .iter()
             .map(|f| {
-                f.summary
-                    .chunk_indexes
-                    .iter()
-                    .map(|c| c.compression.clone())
-                    .collect()
+                let (profile, library, chunks) = match &f.storage {
+                    Storage::Mcap(m) => (
+                        m.profile.clone(),
+                        m.library.clone(),
+                        m.summary
+                            .chunk_indexes
+                            .iter()
+                            .map(|c| c.compression.clone())
+                            .collect(),
+                    ),
+                    Storage::Sqlite(_) => (String::new(), String::new(), Vec::new()),
+                };
+                FileDetails {
+                    path: f.path.clone(),
+                    size: f.size,
+                    storage_id: f.storage_id,
+                    profile,
+                    library,
+                    chunk_compressions: chunks,
+                    file_compression: f.file_compression,
+                }
             })
             .collect()
+    }
+
+    /// The bag folder's parsed `metadata.yaml`, if it has one.
+    pub fn metadata(&self) -> Option<&Rosbag2Metadata> {
+        self.metadata.as_ref()
+    }
+
+    /// The ROS distribution that recorded the bag (metadata.yaml, the MCAP `rosbag2`
+    /// record or the sqlite `schema` table), if recorded.
+    pub fn ros_distro(&self) -> Option<&str> {
+        self.ros_distro.as_deref()
     }
 
     /// Channels by topic name (sorted), merged over the files.

@@ -22,7 +22,8 @@ pub struct WriterOptions {
     pub compression: Option<mcap::Compression>,
     /// Target uncompressed chunk size in bytes.
     pub chunk_size: u64,
-    /// `ros_distro` recorded in the `rosbag2` metadata record.
+    /// `ros_distro` recorded in the `rosbag2` metadata record and `metadata.yaml` (by
+    /// default the distribution this build was compiled for, the `jazzy`/`humble` feature).
     pub ros_distro: String,
     /// A chunk is also closed once it spans this much log time, so a killed recording loses
     /// at most about this much (`bag recover` takes every closed chunk); `None`: by size only.
@@ -34,7 +35,7 @@ impl Default for WriterOptions {
         WriterOptions {
             compression: Some(mcap::Compression::Zstd),
             chunk_size: 768 * 1024,
-            ros_distro: "jazzy".into(),
+            ros_distro: ros2_client::COMPILED_ROS_DISTRO.as_str().into(),
             chunk_duration_ns: Some(1_000_000_000),
         }
     }
@@ -62,6 +63,8 @@ pub struct BagWriter {
     time_range: Option<(u64, u64)>,
     /// Log time of the first message of the open chunk.
     chunk_start_ns: Option<u64>,
+    /// The bag folder when written by [`BagWriter::create_folder`] (gets `metadata.yaml`).
+    folder: Option<PathBuf>,
 }
 
 fn werr(path: &Path, e: mcap::McapError) -> Error {
@@ -109,7 +112,36 @@ impl BagWriter {
             topics: BTreeMap::new(),
             time_range: None,
             chunk_start_ns: None,
+            folder: None,
         })
+    }
+
+    /// Starts a rosbag2 bag folder `dir` (created; it must not exist or be empty): one file
+    /// `<dir name>_0.mcap` and, on [`BagWriter::finish`], a version-9 `metadata.yaml` (what
+    /// Jazzy writes), so rosbag2 and other readers open the folder.
+    pub fn create_folder(dir: impl AsRef<Path>, options: WriterOptions) -> Result<Self> {
+        let dir = dir.as_ref();
+        if dir.exists() {
+            let empty = std::fs::read_dir(dir)
+                .map_err(|e| Error::io(dir, e))?
+                .next()
+                .is_none();
+            if !dir.is_dir() || !empty {
+                return Err(bag_error(
+                    dir,
+                    "exists and is not an empty folder; give a new folder for the bag",
+                ));
+            }
+        } else {
+            std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+        }
+        let name = dir
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "bag".into());
+        let mut w = Self::create(dir.join(format!("{name}_0.mcap")), options)?;
+        w.folder = Some(dir.to_path_buf());
+        Ok(w)
     }
 
     /// Registers `topic` of type `ros_type` (`pkg/msg/Type`) with its full `ros2msg` schema
@@ -229,8 +261,8 @@ impl BagWriter {
         self.write_raw(topic, log_time_ns, &data)
     }
 
-    /// The rosbag2 `metadata.yaml` content (version 8: QoS as a string with integer enums, as
-    /// [`QosProfile::to_yaml`] writes it) describing what was written.
+    /// The rosbag2 `metadata.yaml` content (version 9: `offered_qos_profiles` as a list
+    /// with string enums, `type_description_hash`, `ros_distro`) describing what was written.
     fn rosbag2_yaml(&self) -> String {
         let (start, end) = self.time_range.unwrap_or((0, 0));
         let count: u64 = self.topics.values().map(|t| t.count).sum();
@@ -243,21 +275,25 @@ impl BagWriter {
             .topics
             .values()
             .map(|t| {
-                serde_yaml::to_value(serde_json::json!({
+                let mut v = serde_yaml::to_value(serde_json::json!({
                     "topic_metadata": {
                         "name": t.name,
                         "type": t.ros_type,
                         "serialization_format": MESSAGE_ENCODING,
-                        "offered_qos_profiles": t.qos,
+                        "offered_qos_profiles": [],
                         "type_description_hash": "",
                     },
                     "message_count": t.count,
                 }))
-                .unwrap_or(serde_yaml::Value::Null)
+                .unwrap_or(serde_yaml::Value::Null);
+                if let Some(m) = v.get_mut("topic_metadata").and_then(|m| m.as_mapping_mut()) {
+                    m.insert("offered_qos_profiles".into(), qos_list(&t.qos));
+                }
+                v
             })
             .collect();
         let doc = serde_json::json!({
-            "version": 8,
+            "version": super::metadata::METADATA_VERSION,
             "storage_identifier": "mcap",
             "duration": {"nanoseconds": end - start},
             "starting_time": {"nanoseconds_since_epoch": start},
@@ -285,9 +321,12 @@ impl BagWriter {
     }
 
     /// Writes the metadata record, summary and footer, then renames the file into place.
+    /// A folder bag ([`BagWriter::create_folder`]) also gets its `metadata.yaml`; the folder
+    /// is returned then.
     pub fn finish(mut self) -> Result<PathBuf> {
+        let yaml = self.rosbag2_yaml();
         let mut meta = BTreeMap::new();
-        meta.insert("serialized_metadata".to_string(), self.rosbag2_yaml());
+        meta.insert("serialized_metadata".to_string(), yaml.clone());
         meta.insert("ros_distro".to_string(), self.options.ros_distro.clone());
         self.writer
             .write_metadata(&Metadata {
@@ -321,7 +360,31 @@ impl BagWriter {
         self.temp
             .persist(&self.path)
             .map_err(|e| Error::io(&self.path, e.error))?;
+        if let Some(dir) = self.folder {
+            let doc = format!(
+                "rosbag2_bagfile_information:\n{}",
+                yaml.lines()
+                    .map(|l| format!("  {l}\n"))
+                    .collect::<String>()
+            );
+            let target = dir.join("metadata.yaml");
+            crate::fsio::write_output(&target, doc.as_bytes())?;
+            return Ok(dir);
+        }
         Ok(self.path)
+    }
+}
+
+/// The version-9 `offered_qos_profiles` list for profile text as stored in channel
+/// metadata: integer enums are named; text that already has names is kept; other text
+/// gives an empty list.
+fn qos_list(text: &str) -> serde_yaml::Value {
+    if let Ok(profiles) = serde_yaml::from_str::<Vec<QosProfile>>(text) {
+        return super::metadata::qos_v9(&profiles);
+    }
+    match serde_yaml::from_str::<serde_yaml::Value>(text) {
+        Ok(v @ serde_yaml::Value::Sequence(_)) => v,
+        _ => serde_yaml::Value::Sequence(Vec::new()),
     }
 }
 
