@@ -1,5 +1,6 @@
 //! Bag write and read throughput (messages per second) for WheelState messages in
-//! zstd chunks, and CDR encode/decode of one WheelState.
+//! zstd chunks, the same messages read from rosbag2's sqlite3 storage (`.db3`), and CDR
+//! encode/decode of one WheelState.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use wheel_reconfig::bag::{BagReader, BagWriter, QosProfile, WriterOptions};
@@ -31,6 +32,47 @@ fn write_bag(path: &std::path::Path) {
     w.finish().unwrap();
 }
 
+/// The same messages in a `.db3` laid out as rosbag2's sqlite3 storage writes it.
+fn write_db3(path: &std::path::Path) {
+    let _ = std::fs::remove_file(path);
+    let mut db = rusqlite::Connection::open(path).unwrap();
+    db.execute_batch(
+        "CREATE TABLE schema(schema_version INTEGER PRIMARY KEY, ros_distro TEXT NOT NULL);
+         CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL,
+           serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL,
+           type_description_hash TEXT NOT NULL);
+         CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL,
+           timestamp INTEGER NOT NULL, data BLOB NOT NULL);
+         CREATE INDEX timestamp_idx ON messages (timestamp ASC);
+         INSERT INTO schema VALUES (4, 'jazzy');
+         INSERT INTO topics VALUES (1, '/wheel_state', 'wheel_reconfig_msgs/msg/WheelState',
+           'cdr', '', '');",
+    )
+    .unwrap();
+    let tx = db.transaction().unwrap();
+    {
+        let mut st = tx
+            .prepare("INSERT INTO messages (topic_id, timestamp, data) VALUES (1, ?1, ?2)")
+            .unwrap();
+        for i in 0..N {
+            let data = encode_payload(&state(i)).unwrap();
+            st.execute(rusqlite::params![(i * 10_000_000) as i64, data])
+                .unwrap();
+        }
+    }
+    tx.commit().unwrap();
+}
+
+fn read_all(path: &std::path::Path) {
+    let mut r = BagReader::open(path).unwrap();
+    let mut n = 0u64;
+    while let Some(m) = r.next_message().unwrap() {
+        let s: WheelState = m.decode().unwrap();
+        n += s.name.len() as u64;
+    }
+    assert_eq!(n, 6 * N);
+}
+
 fn benches(c: &mut Criterion) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("bench.mcap");
@@ -42,15 +84,12 @@ fn benches(c: &mut Criterion) {
     });
     write_bag(&path);
     g.bench_function("read_decode_10k_wheel_state_zstd", |b| {
-        b.iter(|| {
-            let mut r = BagReader::open(&path).unwrap();
-            let mut n = 0u64;
-            while let Some(m) = r.next_message().unwrap() {
-                let s: WheelState = m.decode().unwrap();
-                n += s.name.len() as u64;
-            }
-            assert_eq!(n, 6 * N);
-        })
+        b.iter(|| read_all(&path))
+    });
+    let db3 = dir.path().join("bench.db3");
+    write_db3(&db3);
+    g.bench_function("read_decode_10k_wheel_state_db3", |b| {
+        b.iter(|| read_all(&db3))
     });
     g.finish();
     let s = state(1);

@@ -173,7 +173,10 @@ fn text_output_names_topics_and_counts() {
         ],
         "{text}"
     );
-    assert!(text.contains("\nFiles:             talker.mcap\n"), "{text}");
+    assert!(
+        text.contains("\nFiles:             talker.mcap\n"),
+        "{text}"
+    );
     assert!(text.contains("Storage id:        mcap\n"), "{text}");
     // Version 4 metadata has no ros_distro: rosbag2 prints "unknown".
     assert!(text.contains("ROS Distro:        unknown\n"), "{text}");

@@ -45,7 +45,12 @@ fn counts(info: &Value) -> serde_json::Map<String, Value> {
         .as_array()
         .unwrap()
         .iter()
-        .map(|t| (t["name"].as_str().unwrap().to_string(), t["message_count"].clone()))
+        .map(|t| {
+            (
+                t["name"].as_str().unwrap().to_string(),
+                t["message_count"].clone(),
+            )
+        })
         .collect()
 }
 
@@ -63,7 +68,10 @@ fn db3_counts_equal_what_sqlite_counts() {
         assert_eq!(Value::Object(counts(&i)), sqlite, "{i}");
         assert_eq!(i["message_count"], 132);
         assert_eq!(i["storage_id"], "sqlite3");
-        assert_eq!(i["ros_distro"], "rosbags", "the db3's schema table / metadata");
+        assert_eq!(
+            i["ros_distro"], "rosbags",
+            "the db3's schema table / metadata"
+        );
         assert_eq!(i["duration_ns"], 11_900_000_000u64);
     }
 }
@@ -89,10 +97,7 @@ fn db3_replays_to_the_same_report_as_the_same_content_in_mcap() {
     let (a, b) = (report(&db), report(&mc));
     assert_eq!(a["terrain_messages"], 120, "{a}");
     // The 20° slope after 6 s makes the controller reconfigure.
-    assert!(
-        !a["reconfigurations"].as_array().unwrap().is_empty(),
-        "{a}"
-    );
+    assert!(!a["reconfigurations"].as_array().unwrap().is_empty(), "{a}");
     assert_eq!(a, b, "db3 and MCAP replays differ");
 }
 
@@ -143,7 +148,10 @@ fn a_split_db3_folder_reads_in_time_order_with_every_message() {
     assert_eq!(r.files().len(), 2);
     let times: Vec<u64> = r.messages().map(|m| m.unwrap().log_time_ns).collect();
     assert_eq!(times.len(), 2 * 132);
-    assert!(times.windows(2).all(|w| w[0] <= w[1]), "not in log-time order");
+    assert!(
+        times.windows(2).all(|w| w[0] <= w[1]),
+        "not in log-time order"
+    );
     let i = info(&split);
     assert_eq!(counts(&i)["/terrain_class"], 240, "{i}");
     assert_eq!(i["duration_ns"], 23_900_000_000u64);
@@ -163,10 +171,7 @@ fn not_a_rosbag2_db3_is_an_error_naming_it() {
         .unwrap();
     assert!(out.status.success());
     let err = BagReader::open(&p).err().unwrap().to_string();
-    assert!(
-        err.contains("other.db3") && err.contains("topics"),
-        "{err}"
-    );
+    assert!(err.contains("other.db3") && err.contains("topics"), "{err}");
 }
 
 /// A bag folder with our MCAP `bag_0.mcap` and `metadata.yaml` = `fixture`.

@@ -62,8 +62,7 @@ fn get<'a>(v: &'a Value, key: &str) -> Option<&'a Value> {
 impl Rosbag2Metadata {
     /// Parses metadata text; errors name `file` and the key.
     pub fn parse(file: &Path, text: &str) -> Result<Self> {
-        let doc: Value =
-            serde_yaml::from_str(text).map_err(|e| Error::yaml_in(file, text, &e))?;
+        let doc: Value = serde_yaml::from_str(text).map_err(|e| Error::yaml_in(file, text, &e))?;
         let info = get(&doc, "rosbag2_bagfile_information").unwrap_or(&doc);
         let err = |key: &str, what: &str| bag_error(file, format!("{key}: {what}"));
         let uint = |v: Option<&Value>, key: &str| -> Result<u64> {
@@ -98,9 +97,9 @@ impl Rosbag2Metadata {
                 .iter()
                 .enumerate()
                 .map(|(i, x)| {
-                    x.as_str().map(str::to_string).ok_or_else(|| {
-                        err(&format!("relative_file_paths[{i}]"), "is not a string")
-                    })
+                    x.as_str()
+                        .map(str::to_string)
+                        .ok_or_else(|| err(&format!("relative_file_paths[{i}]"), "is not a string"))
                 })
                 .collect::<Result<Vec<_>>>()?,
             _ => {
@@ -114,8 +113,8 @@ impl Rosbag2Metadata {
         if let Some(Value::Sequence(list)) = get(info, "topics_with_message_count") {
             for (i, t) in list.iter().enumerate() {
                 let key = format!("topics_with_message_count[{i}]");
-                let m = get(t, "topic_metadata")
-                    .ok_or_else(|| err(&key, "has no topic_metadata"))?;
+                let m =
+                    get(t, "topic_metadata").ok_or_else(|| err(&key, "has no topic_metadata"))?;
                 let qos = match get(m, "offered_qos_profiles") {
                     None => String::new(),
                     Some(Value::String(s)) => s.clone(),
@@ -231,7 +230,13 @@ pub(crate) fn qos_v9(profiles: &[super::QosProfile]) -> Value {
         .map(|p| {
             let mut m = serde_yaml::Mapping::new();
             let hist = ["system_default", "keep_last", "keep_all", "unknown"];
-            let rel = ["system_default", "reliable", "best_effort", "unknown", "best_available"];
+            let rel = [
+                "system_default",
+                "reliable",
+                "best_effort",
+                "unknown",
+                "best_available",
+            ];
             let durab = [
                 "system_default",
                 "transient_local",

@@ -523,8 +523,8 @@ fn parse_header(head: &[u8]) -> Option<(String, String)> {
 
 /// The storage of one file of a bag.
 enum Storage {
-    Mcap(McapFile),
-    Sqlite(DbFile),
+    Mcap(Box<McapFile>),
+    Sqlite(Box<DbFile>),
 }
 
 /// One storage file of a bag: what it is on disk and how it is read.
@@ -561,9 +561,12 @@ impl StorageFile {
             .as_ref()
             .map_or(path, |d| d.temp.as_ref() as &Path);
         let (storage, storage_id) = if file_compression::starts_with(read, sqlite::MAGIC)? {
-            (Storage::Sqlite(DbFile::open_as(read, path)?), "sqlite3")
+            (
+                Storage::Sqlite(Box::new(DbFile::open_as(read, path)?)),
+                "sqlite3",
+            )
         } else {
-            (Storage::Mcap(McapFile::open(read, path)?), "mcap")
+            (Storage::Mcap(Box::new(McapFile::open(read, path)?)), "mcap")
         };
         Ok(StorageFile {
             path: path.to_path_buf(),

@@ -70,8 +70,8 @@ impl DbFile {
     /// name `path` (the file as listed, before any decompression).
     pub fn open_as(read: &Path, path: &Path) -> Result<Self> {
         let flags = OpenFlags::SQLITE_OPEN_READ_ONLY | OpenFlags::SQLITE_OPEN_NO_MUTEX;
-        let conn = Connection::open_with_flags(read, flags)
-            .map_err(|e| db_err(path, "cannot open", e))?;
+        let conn =
+            Connection::open_with_flags(read, flags).map_err(|e| db_err(path, "cannot open", e))?;
         let e = |what: &'static str| move |err| db_err(path, what, err);
         for table in ["topics", "messages"] {
             if !has_table(&conn, table).map_err(e("cannot read the table list"))? {
@@ -179,8 +179,7 @@ impl DbFile {
         } else {
             None
         };
-        let metadata = if has_table(&conn, "metadata").map_err(e("cannot read the table list"))?
-        {
+        let metadata = if has_table(&conn, "metadata").map_err(e("cannot read the table list"))? {
             conn.query_row(
                 "SELECT metadata FROM metadata ORDER BY id DESC LIMIT 1",
                 [],

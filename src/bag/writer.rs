@@ -363,9 +363,7 @@ impl BagWriter {
         if let Some(dir) = self.folder {
             let doc = format!(
                 "rosbag2_bagfile_information:\n{}",
-                yaml.lines()
-                    .map(|l| format!("  {l}\n"))
-                    .collect::<String>()
+                yaml.lines().map(|l| format!("  {l}\n")).collect::<String>()
             );
             let target = dir.join("metadata.yaml");
             crate::fsio::write_output(&target, doc.as_bytes())?;

@@ -152,10 +152,7 @@ fn info(args: &InfoArgs) -> anyhow::Result<()> {
             )
         })
         .collect();
-    println!(
-        "Topic information: {}",
-        topics.join(&format!("\n{INDENT}"))
-    );
+    println!("Topic information: {}", topics.join(&format!("\n{INDENT}")));
     let compression = if info.compression.is_empty() {
         "none".to_string()
     } else {
