@@ -136,6 +136,25 @@ fn file_compressed_bags_read_like_the_plain_ones() {
 }
 
 #[test]
+fn message_compressed_payloads_are_the_plain_payloads() {
+    let dir = tempfile::tempdir().unwrap();
+    let plain = rosbags_bag(dir.path(), "db", "sqlite3", &[]);
+    let packed = rosbags_bag(dir.path(), "dbm", "sqlite3", &["--compress", "message"]);
+    let yaml = std::fs::read_to_string(packed.join("metadata.yaml")).unwrap();
+    assert!(yaml.contains("compression_mode: message"), "{yaml}");
+    let read = |p: &Path| -> Vec<(String, u64, Vec<u8>)> {
+        let mut r = BagReader::open(p).unwrap();
+        r.messages()
+            .map(|m| m.unwrap())
+            .map(|m| (m.topic.to_string(), m.log_time_ns, m.data))
+            .collect()
+    };
+    let (a, b) = (read(&plain), read(&packed));
+    assert_eq!(a.len(), 132);
+    assert!(a == b, "payloads differ after decompression");
+}
+
+#[test]
 fn a_split_db3_folder_reads_in_time_order_with_every_message() {
     let dir = tempfile::tempdir().unwrap();
     let a = rosbags_bag(dir.path(), "a", "sqlite3", &[]);

@@ -112,6 +112,8 @@ pub struct BagReader {
     rosbag2_metadata: Option<String>,
     metadata: Option<Rosbag2Metadata>,
     ros_distro: Option<String>,
+    /// Payloads are zstd-compressed one by one (`compression_mode: MESSAGE`).
+    message_compressed: bool,
     heads: Vec<Option<BagMessage>>,
     started: bool,
 }
@@ -506,6 +508,21 @@ fn decompress(compression: &str, data: &[u8], size: u64) -> std::result::Result<
     Ok(out)
 }
 
+/// One zstd-compressed payload, at most [`MAX_CHUNK_BYTES`] once decompressed.
+fn unzstd_message(data: &[u8]) -> std::io::Result<Vec<u8>> {
+    let mut out = Vec::new();
+    zstd::stream::read::Decoder::new(data)?
+        .take(MAX_CHUNK_BYTES + 1)
+        .read_to_end(&mut out)?;
+    if out.len() as u64 > MAX_CHUNK_BYTES {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "decompresses to more than 1 GiB",
+        ));
+    }
+    Ok(out)
+}
+
 /// Profile and library of the MCAP header record at the start of `head`.
 fn parse_header(head: &[u8]) -> Option<(String, String)> {
     let rest = head.get(mcap::MAGIC.len()..)?;
@@ -714,6 +731,21 @@ impl BagReader {
                 .and_then(|t| Rosbag2Metadata::parse(path, t).ok())
                 .and_then(|m| m.ros_distro);
         }
+        // rosbag2 MESSAGE compression: each payload is one zstd frame.
+        let message_compressed = metadata
+            .as_ref()
+            .is_some_and(|m| m.compression_mode.eq_ignore_ascii_case("message"));
+        if let Some(m) = metadata.as_ref().filter(|_| message_compressed) {
+            if !m.compression_format.eq_ignore_ascii_case("zstd") {
+                return Err(bag_error(
+                    path,
+                    format!(
+                        "metadata.yaml: compression_format '{}' is not supported (zstd is)",
+                        m.compression_format
+                    ),
+                ));
+            }
+        }
         let n = files.len();
         Ok(BagReader {
             root: path.to_path_buf(),
@@ -722,7 +754,8 @@ impl BagReader {
             warnings,
             rosbag2_metadata,
             metadata,
-            ros_distro,
+            ros_distro: ros_distro.filter(|d| !d.is_empty()),
+            message_compressed,
             heads: vec![None; n],
             started: false,
         })
@@ -824,7 +857,22 @@ impl BagReader {
             return Ok(None);
         };
         let next = file.next_message()?;
-        Ok(std::mem::replace(head, next))
+        let m = std::mem::replace(head, next);
+        match m {
+            Some(mut m) if self.message_compressed => {
+                m.data = unzstd_message(&m.data).map_err(|e| {
+                    bag_error(
+                        &self.root,
+                        format!(
+                            "topic {} at {} ns: message-compressed payload: {e}",
+                            m.topic, m.log_time_ns
+                        ),
+                    )
+                })?;
+                Ok(Some(m))
+            }
+            other => Ok(other),
+        }
     }
 
     /// Iterates over all messages in log-time order; stops after the first error.

@@ -2,8 +2,8 @@
 """rosbag2 storages and folders written and read by the Python `rosbags` library (an
 independent implementation), for tests/bag_storage.rs.
 
-  write OUT_DIR STORAGE [--compress file] [--start-s S] [--seconds N]
-      writes a rosbag2 folder (STORAGE sqlite3 or mcap; zstd FILE compression if asked) with
+  write OUT_DIR STORAGE [--compress file|message] [--start-s S] [--seconds N]
+      writes a rosbag2 folder (STORAGE sqlite3 or mcap; zstd FILE or MESSAGE compression if asked) with
       /terrain_class (wheel_reconfig_msgs/msg/TerrainClass, 10 Hz: dry sand, then a 20°
       slope after 6 s) and /note (std_msgs/msg/String, 1 Hz), types from OUR msg/ files;
       prints JSON {files: [...]}
@@ -34,8 +34,9 @@ def write(args):
                              T["wheel_reconfig_msgs/msg/SoilParameters"], T["std_msgs/msg/String"])
     plugin = StoragePlugin.SQLITE3 if args.storage == "sqlite3" else StoragePlugin.MCAP
     w = Writer(pathlib.Path(args.out), version=9, storage_plugin=plugin)
-    if args.compress == "file":
-        w.set_compression(CompressionMode.FILE, CompressionFormat.ZSTD)
+    if args.compress:
+        mode = CompressionMode.FILE if args.compress == "file" else CompressionMode.MESSAGE
+        w.set_compression(mode, CompressionFormat.ZSTD)
     with w:
         conn = w.add_connection("/terrain_class", "wheel_reconfig_msgs/msg/TerrainClass",
                                 typestore=store)
@@ -88,7 +89,7 @@ def main():
     w = sub.add_parser("write")
     w.add_argument("out")
     w.add_argument("storage", choices=["sqlite3", "mcap"])
-    w.add_argument("--compress", choices=["file"])
+    w.add_argument("--compress", choices=["file", "message"])
     w.add_argument("--start-s", type=float, default=0.0)
     w.add_argument("--seconds", type=float, default=12.0)
     c = sub.add_parser("count-db3")
