@@ -43,7 +43,7 @@ fn benches(c: &mut Criterion) {
     }
     g.bench_function(
         format!("build_shipped_table_{}_2_threads", table.model),
-        |b| b.iter(|| build(&grid, sim.as_ref(), 2, &|| {})),
+        |b| b.iter(|| build(&grid, &table.rover, sim.as_ref(), 2, &|| {})),
     );
     g.finish();
 }

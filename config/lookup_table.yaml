@@ -4,6 +4,54 @@ format: wheel-reconfig-table/1
 fingerprint: a7fe2ee94b3d5223fdc118a74439124d5c4d840fac27af2441d042d680fe3a75
 model: plant
 made_by: wheel-reconfig 0.1.0 (model version 1)
+rover:
+  geometry:
+    design_radius_m: 0.15
+    wheelbase_rear_m: 0.45
+    wheelbase_front_m: 0.45
+    bogie_pivot_m:
+    - 0.375
+    - 0.45
+    rocker_pivot_m:
+    - 0.55
+    - 0.5
+    chassis_cg_m:
+    - 0.6
+    - 0.5
+    chassis_gyration_m: 0.5
+  masses:
+    link_density_kg_per_m: 10.0
+    wheel_kg: 2.0
+    motor_kg: 2.0
+    chassis_kg: 30.0
+  gravity_mps2: 3.711
+  wheel_spin_inertia_kgm2: 0.0225
+  contact:
+    damping_n_s_per_m: 1500.0
+    rest_speed_mps: 0.005
+    shear_damping_n_s_per_m: 300.0
+  joints:
+    bogie_deg:
+    - -30.0
+    - 30.0
+    stop_stiffness_nm_per_rad: 5000.0
+    stop_damping_nm_s_per_rad: 100.0
+  motor:
+    voltage_v: 24.0
+    stall_torque_nm: 30.0
+    no_load_speed_rpm: 50.0
+    stall_current_a: 10.0
+    no_load_current_a: 0.0
+    law: thesis
+  actuator:
+    radius_min_m: 0.13
+    radius_max_m: 0.17
+    rate_mps: 0.01
+    coupling_m:
+    - - 0.13
+      - 0.22
+    - - 0.17
+      - 0.18
 grid:
   soils:
   - dry_sand
@@ -407,6 +455,8 @@ cells:
     power_w: 63.98351126549545
     stuck: true
   winner_radius_m: null
+  beyond_reach: true
+  least_bad_radius_m: 0.13
 - soil: dry_sand
   terrain:
     kind: obstacle
@@ -784,6 +834,8 @@ cells:
     power_w: 40.11183844389061
     stuck: true
   winner_radius_m: null
+  beyond_reach: true
+  least_bad_radius_m: 0.13
 - soil: sandy_loam
   terrain:
     kind: slope
@@ -826,6 +878,8 @@ cells:
     power_w: 43.30577313942421
     stuck: true
   winner_radius_m: null
+  beyond_reach: true
+  least_bad_radius_m: 0.13
 - soil: sandy_loam
   terrain:
     kind: slope
@@ -868,6 +922,8 @@ cells:
     power_w: 45.30957286029757
     stuck: true
   winner_radius_m: null
+  beyond_reach: true
+  least_bad_radius_m: 0.13
 - soil: sandy_loam
   terrain:
     kind: obstacle
@@ -1245,6 +1301,8 @@ cells:
     power_w: 39.710578319836316
     stuck: true
   winner_radius_m: null
+  beyond_reach: true
+  least_bad_radius_m: 0.13
 - soil: clayey_soil
   terrain:
     kind: slope
@@ -1287,6 +1345,8 @@ cells:
     power_w: 41.49871773189184
     stuck: true
   winner_radius_m: null
+  beyond_reach: true
+  least_bad_radius_m: 0.13
 - soil: clayey_soil
   terrain:
     kind: slope
@@ -1329,6 +1389,8 @@ cells:
     power_w: 41.39798987487174
     stuck: true
   winner_radius_m: null
+  beyond_reach: true
+  least_bad_radius_m: 0.13
 - soil: clayey_soil
   terrain:
     kind: obstacle

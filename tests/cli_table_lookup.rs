@@ -99,7 +99,28 @@ fn all_stuck_table_cell_holds_without_simulating() {
     assert_eq!(a["source"], "none");
     assert_eq!(a["terrain_key"], "sandy_loam/slope:25");
     assert!(a["simulated_ms"].is_null());
-    assert!(a["reason"].as_str().unwrap().contains("holds"));
+    assert!(a["reason"].as_str().unwrap().contains("holding"));
+    // Beyond reach, naming the least-bad candidate the controller names (tests/controller.rs
+    // checks that choice against the goodness rule by hand).
+    assert_eq!(a["beyond_reach"], true);
+    assert!(a["radius_m"].is_null());
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/config/lookup_table.yaml");
+    let table: Value = serde_yaml::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let cell = table["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["soil"] == "sandy_loam" && c["terrain"]["slope_deg"] == 25.0)
+        .unwrap();
+    assert_eq!(cell["winner_radius_m"], Value::Null);
+    let least = cell["least_bad_radius_m"].as_f64().unwrap();
+    assert_eq!(a["least_bad_radius_m"].as_f64(), Some(least));
+    let note = format!("least bad r = {least:.3} m");
+    assert!(
+        a["reason"].as_str().unwrap().contains(&note),
+        "{}",
+        a["reason"]
+    );
 }
 
 #[test]

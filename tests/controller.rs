@@ -602,3 +602,111 @@ fn all_stuck_simulation_holds_without_asking_again() {
     // The wheels stay as they were (the dry-sand flat winner of the test table).
     assert_eq!(c.current().map(|t| t.candidate.radius_m), Some(0.13));
 }
+
+/// Index of the candidate with the highest Σ w·G, G = 100·(1 − (m − m₀)/m₀) with m₀ the
+/// floored minimum over all candidates (all stuck): written here from the thesis's rule.
+fn least_bad_by_hand(cell: &Cell, w: &wheel_reconfig::table::Weights) -> usize {
+    let m = &cell.metrics;
+    let min = |f: &dyn Fn(usize) -> f64, floor: f64| {
+        (0..m.len()).map(f).fold(f64::INFINITY, f64::min).max(floor)
+    };
+    let s0 = min(&|i| m[i].slip, w.slip_floor);
+    let e0 = min(&|i| m[i].egp_pa, w.egp_floor_pa);
+    let p0 = min(&|i| m[i].power_w, w.power_floor_w);
+    let g = |v: f64, m0: f64| 100.0 * (1.0 - (v - m0) / m0);
+    let total = |i: usize| {
+        w.slip * g(m[i].slip, s0) + w.egp * g(m[i].egp_pa, e0) + w.power * g(m[i].power_w, p0)
+    };
+    (0..m.len())
+        .max_by(|a, b| total(*a).total_cmp(&total(*b)))
+        .unwrap()
+}
+
+/// Sandy loam and clay at 20° in the shipped table: every candidate is stuck. The cell keeps
+/// its least-bad candidate, and the controller holds naming it (a HOLD decision, which the
+/// node reports as WARN on /diagnostics).
+#[test]
+fn beyond_reach_cell_holds_naming_the_least_bad_candidate() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/config/lookup_table.yaml");
+    let table = wheel_reconfig::table::Table::load(std::path::Path::new(path), None).unwrap();
+    for soil in ["sandy_loam", "clayey_soil"] {
+        let key = format!("{soil}/slope:20");
+        let cell = table.cells.iter().find(|c| c.key() == key).unwrap();
+        assert!(cell.metrics.iter().all(|m| m.stuck), "{key}");
+        assert!(cell.beyond_reach && cell.winner_radius_m.is_none());
+        let want = table.candidates[least_bad_by_hand(cell, &table.grid.weights)].radius_m;
+        assert_eq!(cell.least_bad_radius_m, Some(want), "{key}");
+
+        let table = Arc::new(table.clone());
+        let mut c = Controller::new(params(), table, 0).unwrap();
+        c.on_wheel_state(0, &wheels(0.15, 1.0, IDLE));
+        let holds = feed(&mut c, 0, 20, &terrain(soil, 20.0, 0.9));
+        let (_, r) = holds.first().expect("a HOLD command");
+        assert_eq!(r.source, WheelReconfig::HOLD);
+        assert_eq!(r.radius_m, vec![0.15; 6], "the wheels stay where they are");
+        let note = format!("least bad r = {want:.3} m");
+        assert!(
+            r.reason.contains(&note) && r.reason.contains("beyond reach"),
+            "{}",
+            r.reason
+        );
+        let d = c.last_decision().unwrap();
+        assert_eq!(d.source, WheelReconfig::HOLD);
+        assert_eq!(d.reason, r.reason);
+    }
+}
+
+/// One rule for estimated soils: φ = 70° (over the 60° the soil model accepts) is refused by
+/// the message check, hence by the controller, and by the replay ground; a valid estimate is
+/// the same soil for the controller's table resolution and for the replay ground.
+#[test]
+fn soil_estimates_follow_one_rule_everywhere() {
+    use wheel_reconfig::msgs::Validate;
+    let table = common::table();
+    let mut m = terrain("site_x", 5.0, 0.9);
+    m.has_soil_parameters = true;
+    m.soil_parameters = far_soil();
+    m.soil_parameters.friction_angle_deg = 70.0;
+    let check = m.validate().unwrap_err().to_string();
+    assert!(check.contains("friction_angle_deg"), "{check}");
+    let mut c = ctl(params());
+    let r = c
+        .on_terrain(0, &m)
+        .rejected
+        .expect("the controller refuses it");
+    assert_eq!(r.reason, check);
+    let direct = Soil::from_estimate("site_x", &m.soil_parameters.estimate())
+        .unwrap_err()
+        .to_string();
+    let rule = "friction_angle_deg = 70: must be a finite number from 0 to 60";
+    assert!(
+        check.ends_with(rule) && direct.ends_with(rule),
+        "{check} / {direct}"
+    );
+    assert!(table
+        .resolve_soil("site_x", Some(&m.soil_parameters.estimate()))
+        .is_err());
+    assert!(wheel_reconfig::replay::ground_soil(&m, &table).is_none());
+
+    m.soil_parameters.friction_angle_deg = 31.0;
+    m.validate().unwrap();
+    let ground = wheel_reconfig::replay::ground_soil(&m, &table).unwrap();
+    let decided = table
+        .resolve_soil("site_x", Some(&m.soil_parameters.estimate()))
+        .unwrap();
+    assert_eq!(
+        ground, decided,
+        "far from every table soil: the estimate itself"
+    );
+    let p = &m.soil_parameters;
+    assert_eq!(
+        [
+            ground.n,
+            ground.kc,
+            ground.kphi,
+            ground.cohesion_pa,
+            ground.friction_angle_deg
+        ],
+        [p.n, p.kc, p.kphi, p.cohesion_pa, 31.0]
+    );
+}

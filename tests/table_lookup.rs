@@ -2,6 +2,7 @@
 
 use std::path::Path;
 use wheel_reconfig::physics::Soil;
+use wheel_reconfig::plant::RoverConfig;
 use wheel_reconfig::table::{
     build, fingerprint, grid_soils, CandidateSimulator, Grid, Miss, OnDemand, OnDemandKey, Query,
     SteadyStateSimulator, Table, TerrainKind,
@@ -32,7 +33,12 @@ fn shipped_table_is_current_and_a_small_rebuild_matches_it() {
     let grid = Grid::from_file(Path::new(SHIPPED_GRID)).unwrap();
     let sim = shipped_simulator(&shipped.model);
     // Not stale: the shipped grid, soils and model give the recorded fingerprint.
-    let fp = fingerprint(&grid, &grid_soils(&grid).unwrap(), sim.as_ref());
+    let fp = fingerprint(
+        &grid,
+        &grid_soils(&grid).unwrap(),
+        sim.as_ref(),
+        &RoverConfig::builtin().unwrap(),
+    );
     assert_eq!(
         fp, shipped.fingerprint,
         "config/lookup_table.yaml is stale: run `wheel-reconfig table build`"
@@ -43,7 +49,14 @@ fn shipped_table_is_current_and_a_small_rebuild_matches_it() {
     sub.soils = vec!["sandy_loam".into()];
     sub.slopes_deg = vec![grid.slopes_deg[1]];
     sub.obstacles_m = vec![grid.obstacles_m[0]];
-    let rebuilt = build(&sub, sim.as_ref(), 2, &|| {}).unwrap();
+    let rebuilt = build(
+        &sub,
+        &RoverConfig::builtin().unwrap(),
+        sim.as_ref(),
+        2,
+        &|| {},
+    )
+    .unwrap();
     assert_eq!(rebuilt.cells.len(), 3);
     for cell in &rebuilt.cells {
         let same = shipped
@@ -58,7 +71,14 @@ fn shipped_table_is_current_and_a_small_rebuild_matches_it() {
 
 #[test]
 fn lookup_takes_the_nearest_grid_point_and_holds_between_points() {
-    let t = build(&small_grid(), &SteadyStateSimulator::default(), 2, &|| {}).unwrap();
+    let t = build(
+        &small_grid(),
+        &RoverConfig::builtin().unwrap(),
+        &SteadyStateSimulator::default(),
+        2,
+        &|| {},
+    )
+    .unwrap();
     let cell_of = |soil: &str, slope: f64, obstacle: f64, prev: Option<usize>| {
         t.lookup(
             &Query {
@@ -157,7 +177,14 @@ fn lookup_takes_the_nearest_grid_point_and_holds_between_points() {
 
 #[test]
 fn the_winner_is_the_best_total_and_its_metrics_are_reported() {
-    let t = build(&small_grid(), &SteadyStateSimulator::default(), 1, &|| {}).unwrap();
+    let t = build(
+        &small_grid(),
+        &RoverConfig::builtin().unwrap(),
+        &SteadyStateSimulator::default(),
+        1,
+        &|| {},
+    )
+    .unwrap();
     for c in &t.cells {
         if let Some(w) = c.winner {
             let best = c
@@ -172,13 +199,27 @@ fn the_winner_is_the_best_total_and_its_metrics_are_reported() {
         }
     }
     // Jobs do not change results.
-    let t2 = build(&small_grid(), &SteadyStateSimulator::default(), 2, &|| {}).unwrap();
+    let t2 = build(
+        &small_grid(),
+        &RoverConfig::builtin().unwrap(),
+        &SteadyStateSimulator::default(),
+        2,
+        &|| {},
+    )
+    .unwrap();
     assert_eq!(t.cells, t2.cells);
 }
 
 #[test]
 fn unknown_soils_match_a_table_soil_only_when_close() {
-    let t = build(&small_grid(), &SteadyStateSimulator::default(), 2, &|| {}).unwrap();
+    let t = build(
+        &small_grid(),
+        &RoverConfig::builtin().unwrap(),
+        &SteadyStateSimulator::default(),
+        2,
+        &|| {},
+    )
+    .unwrap();
     let mut near = Soil::builtin("dry_sand").unwrap();
     near.name = "estimate".into();
     near.kc *= 1.05;
@@ -195,7 +236,14 @@ fn unknown_soils_match_a_table_soil_only_when_close() {
 #[test]
 fn stale_or_edited_tables_are_rejected_and_saving_is_atomic() {
     let dir = tempfile::tempdir().unwrap();
-    let t = build(&small_grid(), &SteadyStateSimulator::default(), 2, &|| {}).unwrap();
+    let t = build(
+        &small_grid(),
+        &RoverConfig::builtin().unwrap(),
+        &SteadyStateSimulator::default(),
+        2,
+        &|| {},
+    )
+    .unwrap();
     let p = dir.path().join("t.yaml");
     t.save(&p).unwrap();
     assert_eq!(
@@ -261,7 +309,7 @@ fn on_demand_decisions_are_cached_and_bounded() {
     g.soils = vec!["dry_sand".into()];
     g.slopes_deg = vec![12.5];
     g.obstacles_m = vec![];
-    let t = build(&g, &sim, 1, &|| {}).unwrap();
+    let t = build(&g, &RoverConfig::builtin().unwrap(), &sim, 1, &|| {}).unwrap();
     assert_eq!(t.cells[1].metrics, cell.metrics);
     let mut cache = OnDemand::new(2);
     for (i, s) in [1.0, 2.0, 3.0].iter().enumerate() {

@@ -5,10 +5,11 @@ use serde::Serialize;
 use std::path::PathBuf;
 
 use super::output::{print_json, print_table};
+use crate::control::{from_simulated, from_table, TableDecision};
 use crate::physics::Soil;
 use crate::table::{
-    build, metrics_csv, run_count, score, winner, CandidateSimulator, Cell, Grid, Miss, OnDemand,
-    OnDemandKey, PlantSimulator, Query, SteadyStateSimulator, Table, Weights,
+    build, metrics_csv, run_count, score, winner, CandidateSimulator, Cell, Grid, OnDemand,
+    OnDemandKey, PlantSimulator, SteadyStateSimulator, Table, Weights,
 };
 
 /// Subcommands of `table`.
@@ -47,6 +48,10 @@ pub struct BuildArgs {
     /// Model that simulates the candidates.
     #[arg(long, value_enum, default_value_t = Model::Plant)]
     pub model: Model,
+    /// Rover file (geometry, masses, motor, actuator range and coupling curve, as
+    /// config/rover.yaml); the table records it. Default: the shipped rover.
+    #[arg(long)]
+    pub rover: Option<PathBuf>,
     /// Print a JSON summary instead of text.
     #[arg(long)]
     pub json: bool,
@@ -129,10 +134,23 @@ pub fn simulator(model: Model) -> anyhow::Result<Box<dyn CandidateSimulator>> {
 }
 
 fn run_build(a: &BuildArgs) -> anyhow::Result<()> {
-    crate::fsio::check_outputs(&[("--grid", &a.grid)], &[("--out", &a.out)])?;
+    let mut inputs = vec![("--grid", a.grid.as_path())];
+    inputs.extend(a.rover.as_deref().map(|p| ("--rover", p)));
+    crate::fsio::check_outputs(&inputs, &[("--out", &a.out)])?;
     super::safe_out::install_cleanup();
     let grid = Grid::from_file(&a.grid)?;
-    let sim = simulator(a.model)?;
+    let rover = match &a.rover {
+        Some(p) => crate::plant::RoverConfig::from_file(p)?,
+        None => crate::plant::RoverConfig::builtin()?,
+    };
+    anyhow::ensure!(
+        a.rover.is_none() || a.model == Model::Plant,
+        "--rover needs --model plant (the steady model has no rover)"
+    );
+    let sim = match a.model {
+        Model::Plant => Box::new(PlantSimulator::on(rover.clone())),
+        Model::Steady => simulator(a.model)?,
+    };
     let cores = std::thread::available_parallelism()
         .map(|n| n.get())
         .unwrap_or(1);
@@ -147,7 +165,7 @@ fn run_build(a: &BuildArgs) -> anyhow::Result<()> {
     let runs = run_count(&grid)?;
     let bar = super::safe_out::progress_bar(runs as u64, "runs", a.json);
     let started = std::time::Instant::now();
-    let table = build(&grid, sim.as_ref(), jobs, &|| bar.inc(1))?;
+    let table = build(&grid, &rover, sim.as_ref(), jobs, &|| bar.inc(1))?;
     bar.finish_and_clear();
     table.save(&a.out)?;
     let seconds = started.elapsed().as_secs_f64();
@@ -389,6 +407,10 @@ struct Answer {
     expected_egp_pa: Option<f64>,
     /// Wall time of the on-demand simulation, ms.
     simulated_ms: Option<f64>,
+    /// Every candidate gets stuck in the cell: no choice, the node holds.
+    beyond_reach: bool,
+    /// The least-bad candidate of a cell beyond reach.
+    least_bad_radius_m: Option<f64>,
     reason: String,
 }
 
@@ -409,15 +431,14 @@ fn lookup_soil(t: &Table, arg: &str) -> anyhow::Result<(Soil, Option<SoilMatch>)
         Some((s, d)) => (s.name.clone(), d),
         None => (String::new(), f64::INFINITY),
     };
-    let matched = matched.map(|(s, _)| s.clone());
     let info = SoilMatch {
         estimate: estimate.name.clone(),
-        matched: matched.as_ref().map(|s| s.name.clone()),
+        matched: matched.map(|(s, _)| s.name.clone()),
         distance,
         nearest,
         threshold: t.soil_match_threshold,
     };
-    let soil = matched.unwrap_or_else(|| Soil {
+    let soil = t.match_or_keep(Soil {
         name: format!("estimated:{}", estimate.name),
         ..estimate
     });
@@ -445,6 +466,8 @@ fn answer_from(
         expected_power_w: m.map(|m| m.power_w),
         expected_egp_pa: m.map(|m| m.egp_pa),
         simulated_ms: None,
+        beyond_reach: false,
+        least_bad_radius_m: None,
         reason,
     }
 }
@@ -461,6 +484,8 @@ fn no_answer(soil: &Soil, terrain_key: Option<String>, reason: String) -> Answer
         expected_power_w: None,
         expected_egp_pa: None,
         simulated_ms: None,
+        beyond_reach: false,
+        least_bad_radius_m: None,
         reason,
     }
 }
@@ -477,35 +502,36 @@ fn run_lookup(a: &LookupArgs) -> anyhow::Result<()> {
     }
     let t = Table::load(&a.table, None)?;
     let (soil, soil_match) = lookup_soil(&t, &a.soil)?;
-    let q = Query {
-        soil: &soil.name,
-        slope_deg: a.slope,
-        obstacle_m: a.obstacle,
+    let beyond = |cell: &Cell, reason: String| Answer {
+        beyond_reach: true,
+        least_bad_radius_m: cell.least_bad_radius_m,
+        ..no_answer(&soil, Some(cell.key()), reason)
     };
-    let mut answer = match t.lookup(&q, None, 0.0) {
-        Ok(hit) => match t.cells.get(hit.cell) {
-            Some(cell) => {
-                let reason = format!("table cell {} (nearest grid point)", cell.key());
-                answer_from("table", &soil, cell, &t, hit.candidate, reason)
+    let mut answer = match from_table(&t, &soil.name, a.slope, a.obstacle, None, 0.0) {
+        TableDecision::Choose {
+            cell, candidate, ..
+        } => match t.cells.get(cell) {
+            Some(c) => {
+                let reason = format!("table cell {} (nearest grid point)", c.key());
+                answer_from("table", &soil, c, &t, candidate, reason)
             }
             None => anyhow::bail!("{}: look-up named a missing cell", a.table.display()),
         },
-        Err(Miss::NoViableCandidate(key)) => no_answer(
-            &soil,
-            Some(key.clone()),
-            format!("{key}: every candidate gets stuck in the table; the node holds"),
-        ),
-        Err(miss) if !a.simulate => no_answer(
+        TableDecision::Hold { key, reason } => match t.cells.iter().find(|c| c.key() == key) {
+            Some(c) => beyond(c, reason),
+            None => no_answer(&soil, Some(key), reason),
+        },
+        TableDecision::Miss(miss) if !a.simulate => no_answer(
             &soil,
             None,
             format!(
                 "{miss}: the node would simulate the candidates on demand (--simulate runs it)"
             ),
         ),
-        Err(miss) => {
+        TableDecision::Miss(miss) => {
             let terrain =
                 OnDemandKey::new(&soil, t.on_demand_terrain(a.slope, a.obstacle)).terrain();
-            let sim = simulator_by_name(&t.model)?;
+            let sim = t.simulator()?;
             let started = std::time::Instant::now();
             let cell = OnDemand::decide(
                 sim.as_ref(),
@@ -517,8 +543,8 @@ fn run_lookup(a: &LookupArgs) -> anyhow::Result<()> {
             )
             .with_context(|| format!("on-demand simulation of {} on {terrain}", soil.name))?;
             let ms = started.elapsed().as_secs_f64() * 1e3;
-            let mut ans = match cell.winner {
-                Some(w) => answer_from(
+            let mut ans = match from_simulated(&cell, &t) {
+                Ok(w) => answer_from(
                     "simulated",
                     &soil,
                     &cell,
@@ -526,14 +552,7 @@ fn run_lookup(a: &LookupArgs) -> anyhow::Result<()> {
                     w,
                     format!("simulated on demand ({miss}) with model '{}'", t.model),
                 ),
-                None => no_answer(
-                    &soil,
-                    Some(cell.key()),
-                    format!(
-                        "{}: every candidate gets stuck (simulated on demand); the node holds",
-                        cell.key()
-                    ),
-                ),
+                Err(reason) => beyond(&cell, reason),
             };
             ans.simulated_ms = Some(ms);
             ans

@@ -9,15 +9,14 @@
 use std::collections::{HashMap, VecDeque};
 use std::sync::Arc;
 
+use super::decide::TableDecision;
 use super::params::{ControllerParams, StaleAction};
 use super::pi::PiTrim;
 use crate::error::Result;
 use crate::msgs::{Header, PwmSetpoint, TerrainClass, Validate, WheelReconfig, WheelState};
 use crate::physics::contact::rigid_equilibrium;
 use crate::physics::{Soil, Wheel};
-use crate::table::{
-    Candidate, Cell, Metrics, Miss, OnDemand, OnDemandKey, Query, Table, TerrainKind,
-};
+use crate::table::{Candidate, Cell, Metrics, OnDemand, OnDemandKey, Query, Table, TerrainKind};
 
 /// Work the controller asks its shell to do.
 #[derive(Debug, Clone, PartialEq)]
@@ -476,44 +475,12 @@ impl Controller {
     /// The soil to decide with: a table soil by label, the nearest table soil to estimated
     /// parameters (within the table's threshold), or the estimate itself.
     fn resolve_soil(&self, msg: &TerrainClass) -> std::result::Result<Soil, String> {
-        if let Some(s) = self.table.soil(&msg.soil) {
-            return Ok(s.clone());
-        }
-        if !msg.has_soil_parameters {
-            let known: Vec<&str> = self.table.soils.iter().map(|s| s.name.as_str()).collect();
-            return Err(format!(
-                "TerrainClass.soil = '{}' is not a soil of the table ({}) and no soil_parameters were given",
-                msg.soil,
-                known.join(", ")
-            ));
-        }
-        let sp = &msg.soil_parameters;
-        let label = if msg.soil.is_empty() {
-            "unknown"
-        } else {
-            msg.soil.as_str()
-        };
-        let estimate = Soil {
-            name: format!("estimated:{label}"),
-            n: sp.n,
-            kc: sp.kc,
-            kphi: sp.kphi,
-            cohesion_pa: sp.cohesion_pa,
-            friction_angle_deg: sp.friction_angle_deg,
-            shear_modulus_m: sp.shear_modulus_m,
-            unit_weight_n_m3: sp.unit_weight_n_m3,
-            // The message does not carry θm (4.10) or λ (4.8): the crate's soil defaults.
-            a0: 0.4,
-            a1: 0.1,
-            lambda: 1.0,
-            kpc: None,
-            kpgamma: None,
-            source: "estimated soil parameters from terrain_class".into(),
-        };
-        match self.table.match_soil(&estimate) {
-            Some((s, _)) => Ok(s.clone()),
-            None => Ok(estimate),
-        }
+        let estimate = msg
+            .has_soil_parameters
+            .then(|| msg.soil_parameters.estimate());
+        self.table
+            .resolve_soil(&msg.soil, estimate.as_ref())
+            .map_err(|e| format!("TerrainClass.soil: {e}"))
     }
 
     /// Works out the proposal for this terrain and commits it when the dwell allows.
@@ -548,41 +515,51 @@ impl Controller {
         soil: &Soil,
         step: &mut Step,
     ) -> Option<Target> {
-        let q = Query {
-            soil: &soil.name,
-            slope_deg: msg.slope_deg,
-            obstacle_m: msg.obstacle_height_m,
-        };
         let previous = self.current.as_ref().and_then(|c| c.table_cell);
-        let miss = match self.table.lookup(&q, previous, self.p.hysteresis) {
-            Ok(hit) => {
-                let table = Arc::clone(&self.table);
-                let cell = table.cells.get(hit.cell)?;
-                let reason = format!("table: {} (confidence {:.2})", cell.key(), msg.confidence);
+        let table = Arc::clone(&self.table);
+        let decision = super::decide::from_table(
+            &table,
+            &soil.name,
+            msg.slope_deg,
+            msg.obstacle_height_m,
+            previous,
+            self.p.hysteresis,
+        );
+        let miss = match decision {
+            TableDecision::Choose {
+                cell,
+                candidate,
+                reason,
+            } => {
+                let c = table.cells.get(cell)?;
+                let reason = format!("{reason} (confidence {:.2})", msg.confidence);
                 return self.target_from(
-                    cell,
-                    hit.candidate,
-                    Some(hit.cell),
+                    c,
+                    candidate,
+                    Some(cell),
                     WheelReconfig::TABLE,
                     soil,
                     reason,
                 );
             }
-            Err(m) => m,
+            TableDecision::Hold { reason, .. } => {
+                self.note_hold(now_ns, reason, step);
+                return None;
+            }
+            TableDecision::Miss(m) => m,
         };
         let terrain = self
             .table
             .on_demand_terrain(msg.slope_deg, msg.obstacle_height_m);
         let key = OnDemandKey::new(soil, terrain);
         if let Some(cell) = self.cache.get(&key) {
-            let Some(w) = cell.winner else {
-                // Simulated already and every candidate got stuck: hold, do not ask again.
-                let reason = format!(
-                    "{}: every candidate gets stuck (simulated on demand); holding",
-                    cell.key()
-                );
-                self.note_hold(now_ns, reason, step);
-                return None;
+            // Simulated already and every candidate got stuck: hold, do not ask again.
+            let w = match super::decide::from_simulated(cell, &table) {
+                Ok(w) => w,
+                Err(reason) => {
+                    self.note_hold(now_ns, reason, step);
+                    return None;
+                }
             };
             let reason = format!("simulated on demand ({miss}): {}", cell.key());
             let cell = cell.clone();
@@ -593,11 +570,6 @@ impl Controller {
             .iter()
             .find(|(k, _)| *k == key)
             .map(|(_, why)| why.clone());
-        if let Miss::NoViableCandidate(k) = &miss {
-            let reason = format!("{k}: every candidate gets stuck in the table; holding");
-            self.note_hold(now_ns, reason, step);
-            return None;
-        }
         if self.p.on_demand && failed.is_none() {
             if self.pending.is_none() {
                 self.pending = Some(key.clone());

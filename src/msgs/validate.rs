@@ -68,6 +68,8 @@ impl Validate for SoilParameters {
         )?;
         positive(format!("{t}.shear_modulus_m"), self.shear_modulus_m)?;
         positive(format!("{t}.unit_weight_n_m3"), self.unit_weight_n_m3)?;
+        // The one rule for estimates: what the controller and the replay ground accept.
+        crate::physics::Soil::from_estimate("", &self.estimate())?;
         Ok(())
     }
 }

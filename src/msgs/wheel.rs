@@ -56,6 +56,21 @@ pub struct WheelState {
     pub actuator_status: Vec<u8>,
 }
 
+impl SoilParameters {
+    /// The estimate it carries, for [`crate::physics::Soil::from_estimate`].
+    pub fn estimate(&self) -> crate::physics::SoilEstimate {
+        crate::physics::SoilEstimate {
+            n: self.n,
+            kc: self.kc,
+            kphi: self.kphi,
+            cohesion_pa: self.cohesion_pa,
+            friction_angle_deg: self.friction_angle_deg,
+            shear_modulus_m: self.shear_modulus_m,
+            unit_weight_n_m3: self.unit_weight_n_m3,
+        }
+    }
+}
+
 impl WheelState {
     pub const IDLE: u8 = 0;
     pub const MOVING: u8 = 1;

@@ -10,4 +10,4 @@ pub mod soil;
 pub use contact::{ContactAngles, Equilibrium, Wheel, WheelForces};
 pub use elastic::WheelModel;
 pub use motor::{Motor, MotorLaw};
-pub use soil::Soil;
+pub use soil::{Soil, SoilEstimate};

@@ -75,7 +75,47 @@ const BUILTIN: [(&str, &str); 4] = [
     ),
 ];
 
+/// Soil parameters estimated on the rover (what a `TerrainClass` message carries): the
+/// Bekker–Wong (4.1–4.2) and Janosi (4.3) parameters, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SoilEstimate {
+    pub n: f64,
+    pub kc: f64,
+    pub kphi: f64,
+    pub cohesion_pa: f64,
+    pub friction_angle_deg: f64,
+    pub shear_modulus_m: f64,
+    pub unit_weight_n_m3: f64,
+}
+
 impl Soil {
+    /// The soil an estimate stands for, named `estimated:LABEL` (`estimated:unknown`
+    /// without a label), with the crate's defaults for what an estimate does not carry
+    /// (θm of 4.10: a0 = 0.4, a1 = 0.1; λ of 4.8: 1; no Reece kpc/kpγ). The one rule for
+    /// every estimate (message check, controller, replay ground): it must pass
+    /// [`Soil::validate`].
+    pub fn from_estimate(label: &str, e: &SoilEstimate) -> Result<Soil> {
+        let label = if label.is_empty() { "unknown" } else { label };
+        let soil = Soil {
+            name: format!("estimated:{label}"),
+            n: e.n,
+            kc: e.kc,
+            kphi: e.kphi,
+            cohesion_pa: e.cohesion_pa,
+            friction_angle_deg: e.friction_angle_deg,
+            shear_modulus_m: e.shear_modulus_m,
+            unit_weight_n_m3: e.unit_weight_n_m3,
+            a0: 0.4,
+            a1: 0.1,
+            lambda: 1.0,
+            kpc: None,
+            kpgamma: None,
+            source: "estimated soil parameters from terrain_class".into(),
+        };
+        soil.validate()?;
+        Ok(soil)
+    }
+
     /// Names of the built-in soils.
     pub fn builtin_names() -> Vec<&'static str> {
         BUILTIN.iter().map(|(n, _)| *n).collect()

@@ -157,8 +157,7 @@ pub fn plant_wheel(name: &str, position: usize) -> usize {
 }
 
 /// The soil a terrain message puts on the ground: a built-in or table soil by label, else
-/// its estimated parameters (on the built-in `dry_sand` for the parameters a message does
-/// not carry), else `None`.
+/// its estimated parameters ([`Soil::from_estimate`], the controller's rule), else `None`.
 pub fn ground_soil(msg: &TerrainClass, table: &Table) -> Option<Soil> {
     if let Ok(s) = Soil::builtin(&msg.soil) {
         return Some(s);
@@ -167,21 +166,7 @@ pub fn ground_soil(msg: &TerrainClass, table: &Table) -> Option<Soil> {
         return Some(s.clone());
     }
     if msg.has_soil_parameters {
-        let p = &msg.soil_parameters;
-        let mut s = Soil::builtin("dry_sand").ok()?;
-        s.name = if msg.soil.is_empty() {
-            "estimated".into()
-        } else {
-            msg.soil.clone()
-        };
-        s.n = p.n;
-        s.kc = p.kc;
-        s.kphi = p.kphi;
-        s.cohesion_pa = p.cohesion_pa;
-        s.friction_angle_deg = p.friction_angle_deg;
-        s.shear_modulus_m = p.shear_modulus_m;
-        s.unit_weight_n_m3 = p.unit_weight_n_m3;
-        return s.validate().ok().map(|_| s);
+        return Soil::from_estimate(&msg.soil, &msg.soil_parameters.estimate()).ok();
     }
     None
 }
@@ -297,6 +282,11 @@ impl Engine {
         window_start_ns: u64,
     ) -> Result<Engine> {
         cfg.validate()?;
+        table.check_rover(&cfg.rover)?;
+        let sim: Box<dyn CandidateSimulator> = match sim.rover() {
+            Some(_) => table.simulator()?,
+            None => sim,
+        };
         let controller = Controller::new(cfg.params.clone(), table.clone(), window_start_ns)?;
         let dt_ns = ns_of_s(cfg.dt_s);
         let tick_ns = ns_of_s(1.0 / cfg.tick_hz);

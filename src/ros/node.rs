@@ -20,9 +20,7 @@ use crate::msgs::{
     Clock, DiagnosticArray, DiagnosticStatus, Header, KeyValue, PwmSetpoint, TerrainClass,
     WheelReconfig, WheelState,
 };
-use crate::table::{
-    CandidateSimulator, OnDemand, OnDemandKey, PlantSimulator, SteadyStateSimulator, Table,
-};
+use crate::table::{CandidateSimulator, OnDemand, OnDemandKey, Table};
 
 /// Counters the shell adds to the controller's.
 #[derive(Debug, Default)]
@@ -36,15 +34,9 @@ struct ShellStats {
     rejected_at_last_report: u64,
 }
 
-/// The on-demand model for a table's `model` field.
+/// The on-demand model for a table: its `model` on its rover.
 fn simulator_for(table: &Table) -> Option<Arc<dyn CandidateSimulator + Send>> {
-    match table.model.as_str() {
-        "steady" => Some(Arc::new(SteadyStateSimulator::default())),
-        "plant" => PlantSimulator::builtin()
-            .ok()
-            .map(|p| Arc::new(p) as Arc<dyn CandidateSimulator + Send>),
-        _ => None,
-    }
+    table.simulator().ok().map(Arc::from)
 }
 
 /// `wheel_reconfig`: one latched (reliable, transient-local, keep-last 1) writer for the
@@ -310,7 +302,7 @@ fn handle(
     }
     // The last check before the command leaves (crate::control::guard).
     if let Some(r) = step.reconfig.and_then(|r| {
-        crate::control::safe_command_builtin(&r)
+        crate::control::safe_command(&r, &table.rover.actuator)
             .map_err(|why| tracing::warn!("{reconfig_topic}: not published, wheels hold: {why}"))
             .ok()
     }) {

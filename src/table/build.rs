@@ -8,6 +8,7 @@ use super::lookup::{Cell, Table};
 use super::score::Metrics;
 use crate::error::{Error, Result};
 use crate::physics::Soil;
+use crate::plant::RoverConfig;
 
 /// Version of the physics + plant model; bump it when results change so old tables are
 /// detected as stale.
@@ -32,6 +33,11 @@ pub trait CandidateSimulator: Sync {
     /// Canonical text of everything besides the grid that determines results (rover
     /// configuration, model options), for the fingerprint.
     fn inputs(&self) -> String;
+    /// The rover it simulates, when its inputs include one (the fingerprint then covers it
+    /// through [`CandidateSimulator::inputs`]).
+    fn rover(&self) -> Option<&RoverConfig> {
+        None
+    }
 }
 
 /// The candidates of a grid on the simulator's coupling curve.
@@ -50,8 +56,17 @@ pub fn candidates(grid: &Grid, sim: &dyn CandidateSimulator) -> Result<Vec<Candi
 /// The simulator a table's `model` field names (`plant`: the shipped rover; `steady`: the
 /// quasi-static model's defaults), the one `table build --model` uses.
 pub fn builtin_simulator(model: &str) -> Result<Box<dyn CandidateSimulator + Send>> {
+    simulator_for(model, &RoverConfig::builtin()?)
+}
+
+/// The simulator a table's `model` names, on `rover` (`plant`: the full plant of that rover;
+/// `steady`: the quasi-static model's defaults, which do not depend on it).
+pub fn simulator_for(
+    model: &str,
+    rover: &RoverConfig,
+) -> Result<Box<dyn CandidateSimulator + Send>> {
     match model {
-        "plant" => Ok(Box::new(super::PlantSimulator::builtin()?)),
+        "plant" => Ok(Box::new(super::PlantSimulator::on(rover.clone()))),
         "steady" => Ok(Box::new(super::SteadyStateSimulator::default())),
         other => Err(Error::UnknownName {
             kind: "table model",
@@ -61,12 +76,22 @@ pub fn builtin_simulator(model: &str) -> Result<Box<dyn CandidateSimulator + Sen
     }
 }
 
-/// SHA-256 over the model version, the simulator inputs, the grid and the soils.
-pub fn fingerprint(grid: &Grid, soils: &[Soil], sim: &dyn CandidateSimulator) -> String {
+/// SHA-256 over the model version, the simulator inputs, the grid and the soils, and the
+/// table's rover (already part of the inputs of a simulator that has one).
+pub fn fingerprint(
+    grid: &Grid,
+    soils: &[Soil],
+    sim: &dyn CandidateSimulator,
+    rover: &RoverConfig,
+) -> String {
     let mut h = Sha256::new();
     h.update(MODEL_VERSION.as_bytes());
     h.update(b"\0");
     h.update(sim.inputs().as_bytes());
+    if sim.rover().is_none() {
+        h.update(b"\0rover:");
+        h.update(serde_json::to_string(rover).unwrap_or_default().as_bytes());
+    }
     h.update(b"\0");
     h.update(serde_json::to_string(grid).unwrap_or_default().as_bytes());
     h.update(b"\0");
@@ -79,14 +104,22 @@ pub fn grid_soils(grid: &Grid) -> Result<Vec<Soil>> {
     grid.soils.iter().map(|s| Soil::resolve(s)).collect()
 }
 
-/// Builds the table on `jobs` threads; `progress` is called once per finished run.
+/// Builds the table for `rover` on `jobs` threads; `progress` is called once per finished
+/// run. A simulator with a rover of its own must simulate `rover`.
 pub fn build(
     grid: &Grid,
+    rover: &RoverConfig,
     sim: &dyn CandidateSimulator,
     jobs: usize,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Table> {
     grid.validate()?;
+    rover.validate()?;
+    if sim.rover().is_some_and(|r| r != rover) {
+        return Err(Error::NoSolution(
+            "the simulator's rover is not the table's rover".into(),
+        ));
+    }
     let soils = grid_soils(grid)?;
     let candidates = candidates(grid, sim)?;
     let terrains = grid.terrains();
@@ -134,8 +167,9 @@ pub fn build(
         env!("CARGO_PKG_VERSION")
     );
     Ok(Table::new(
-        fingerprint(grid, &soils, sim),
+        fingerprint(grid, &soils, sim, rover),
         sim.name().to_string(),
+        rover.clone(),
         made_by,
         grid.clone(),
         soils,

@@ -37,10 +37,38 @@ pub struct Cell {
     pub metrics: Vec<Metrics>,
     /// Winner's radius (for people reading the file; recomputed and checked on load).
     pub winner_radius_m: Option<f64>,
+    /// Every candidate got stuck: no winner, and the node holds. Present only then.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub beyond_reach: bool,
+    /// When beyond reach, the least-bad candidate's radius: the highest Σ w·G over all
+    /// candidates (all stuck), for people and for the hold reason; checked on load.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_bad_radius_m: Option<f64>,
     #[serde(skip)]
     pub goodness: Vec<Goodness>,
     #[serde(skip)]
     pub winner: Option<usize>,
+    /// Index of the least-bad candidate when beyond reach.
+    #[serde(skip)]
+    pub least_bad: Option<usize>,
+}
+
+/// The candidate with the highest Σ w·G when there is no winner (every one stuck).
+fn least_bad(
+    goodness: &[Goodness],
+    w: &super::score::Weights,
+    winner: Option<usize>,
+) -> Option<usize> {
+    if winner.is_some() {
+        return None;
+    }
+    let total = |g: &Goodness| w.slip * g.slip + w.egp * g.egp + w.power * g.power;
+    goodness
+        .iter()
+        .enumerate()
+        .filter(|(_, g)| total(g).is_finite())
+        .max_by(|a, b| total(a.1).total_cmp(&total(b.1)))
+        .map(|(i, _)| i)
 }
 
 impl Cell {
@@ -54,14 +82,35 @@ impl Cell {
     ) -> Result<Cell> {
         let goodness = score(&metrics, &grid.weights)?;
         let winner = winner(&goodness);
+        let least_bad = least_bad(&goodness, &grid.weights, winner);
         Ok(Cell {
             soil: soil.to_string(),
             terrain,
             winner_radius_m: winner.and_then(|i| candidates.get(i)).map(|c| c.radius_m),
+            beyond_reach: winner.is_none(),
+            least_bad_radius_m: least_bad
+                .and_then(|i| candidates.get(i))
+                .map(|c| c.radius_m),
             metrics,
             goodness,
             winner,
+            least_bad,
         })
+    }
+
+    /// Why a cell beyond reach has no winner, naming its least-bad candidate:
+    /// "beyond reach: every candidate gets stuck; least bad r = 0.130 m (slip 0.98)".
+    pub fn beyond_reach_note(&self, candidates: &[Candidate]) -> String {
+        let least = self
+            .least_bad
+            .and_then(|i| candidates.get(i).zip(self.metrics.get(i)));
+        match least {
+            Some((c, m)) => format!(
+                "beyond reach: every candidate gets stuck; least bad r = {:.3} m (slip {:.2})",
+                c.radius_m, m.slip
+            ),
+            None => "beyond reach: every candidate gets stuck".into(),
+        }
     }
 
     /// "dry_sand/slope:20" — the key reported on `wheel_reconfig`.
@@ -81,6 +130,9 @@ pub struct Table {
     pub model: String,
     /// What made it (free text: crate and model version).
     pub made_by: String,
+    /// The rover it was built for (`table build --rover`): its actuator range bounds the
+    /// candidates and the node's commands, and on-demand simulations use it.
+    pub rover: crate::plant::RoverConfig,
     pub grid: Grid,
     pub soils: Vec<Soil>,
     pub candidates: Vec<Candidate>,
@@ -156,9 +208,11 @@ pub struct Query<'a> {
 
 impl Table {
     /// Assembles a table and builds its index.
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         fingerprint: String,
         model: String,
+        rover: crate::plant::RoverConfig,
         made_by: String,
         grid: Grid,
         soils: Vec<Soil>,
@@ -170,6 +224,7 @@ impl Table {
             fingerprint,
             model,
             made_by,
+            rover,
             grid,
             soils,
             candidates,
@@ -229,6 +284,24 @@ impl Table {
             cell.goodness = score(&cell.metrics, &t.grid.weights)
                 .map_err(|e| cfg(format!("cell {}: {e}", cell.key())))?;
             cell.winner = winner(&cell.goodness);
+            cell.least_bad = least_bad(&cell.goodness, &t.grid.weights, cell.winner);
+            let least_bad_radius = cell
+                .least_bad
+                .and_then(|i| t.candidates.get(i))
+                .map(|c| c.radius_m);
+            if cell.beyond_reach != cell.winner.is_none()
+                || least_bad_radius != cell.least_bad_radius_m
+            {
+                return Err(cfg(format!(
+                    "cell {}: beyond_reach {} / least_bad_radius_m {:?} do not follow from its \
+                     metrics ({} / {:?}); was the file edited?",
+                    cell.key(),
+                    cell.beyond_reach,
+                    cell.least_bad_radius_m,
+                    cell.winner.is_none(),
+                    least_bad_radius
+                )));
+            }
             let radius = cell
                 .winner
                 .and_then(|i| t.candidates.get(i))
@@ -263,20 +336,20 @@ impl Table {
                 self.soil_match_threshold
             ));
         }
-        let sim = super::build::builtin_simulator(&self.model).map_err(|e| e.to_string())?;
-        let fp = super::build::fingerprint(&self.grid, &self.soils, sim.as_ref());
+        self.rover.validate().map_err(|e| format!("rover: {e}"))?;
+        let sim = self.simulator().map_err(|e| e.to_string())?;
+        let fp = super::build::fingerprint(&self.grid, &self.soils, sim.as_ref(), &self.rover);
         if fp != self.fingerprint {
             return Err(format!(
                 "its fingerprint {} does not match its contents ({} recomputed from its grid, \
-                 soils and model '{}'): the file was edited or made by another model version \
-                 or rover configuration; rebuild it with `wheel-reconfig table build`",
+                 soils, rover and model '{}'): the file was edited or made by another model \
+                 version; rebuild it with `wheel-reconfig table build`",
                 short(&self.fingerprint),
                 short(&fp),
                 self.model
             ));
         }
-        let rover = crate::plant::RoverConfig::builtin().map_err(|e| e.to_string())?;
-        let act = &rover.actuator;
+        let act = &self.rover.actuator;
         let expected =
             super::build::candidates(&self.grid, sim.as_ref()).map_err(|e| e.to_string())?;
         if expected.len() != self.candidates.len() {
@@ -351,6 +424,64 @@ impl Table {
             }
         }
         Ok(())
+    }
+
+    /// An error unless `rover` is the rover the table was built for.
+    pub fn check_rover(&self, rover: &crate::plant::RoverConfig) -> Result<()> {
+        if *rover == self.rover {
+            return Ok(());
+        }
+        Err(Error::Config {
+            file: "table".into(),
+            line: None,
+            msg: format!(
+                "the table was built for another rover (its rover has wheel radii {}..{} m, \
+                 chassis {} kg; this one {}..{} m, {} kg): pass the table's rover file with \
+                 --rover, or build a table for this rover with `table build --rover`",
+                self.rover.actuator.radius_min_m,
+                self.rover.actuator.radius_max_m,
+                self.rover.masses.chassis_kg,
+                rover.actuator.radius_min_m,
+                rover.actuator.radius_max_m,
+                rover.masses.chassis_kg
+            ),
+        })
+    }
+
+    /// The soil to decide with for a soil label and an optional estimate: a table soil by
+    /// label; else the estimate ([`Soil::from_estimate`], the one validation rule), taken for
+    /// the nearest table soil within the threshold ([`Table::match_or_keep`]). The controller
+    /// and `table lookup` resolve soils with it.
+    pub fn resolve_soil(
+        &self,
+        label: &str,
+        estimate: Option<&crate::physics::SoilEstimate>,
+    ) -> std::result::Result<Soil, String> {
+        if let Some(s) = self.soil(label) {
+            return Ok(s.clone());
+        }
+        let Some(e) = estimate else {
+            let known: Vec<&str> = self.soils.iter().map(|s| s.name.as_str()).collect();
+            return Err(format!(
+                "soil '{label}' is not a soil of the table ({}) and no soil parameters were given",
+                known.join(", ")
+            ));
+        };
+        let soil = Soil::from_estimate(label, e).map_err(|e| e.to_string())?;
+        Ok(self.match_or_keep(soil))
+    }
+
+    /// The table soil nearest to `estimate` within the threshold, else the estimate itself.
+    pub fn match_or_keep(&self, estimate: Soil) -> Soil {
+        match self.match_soil(&estimate) {
+            Some((s, _)) => s.clone(),
+            None => estimate,
+        }
+    }
+
+    /// The simulator of its model on its rover, for on-demand decisions and validation.
+    pub fn simulator(&self) -> Result<Box<dyn super::build::CandidateSimulator + Send>> {
+        super::build::simulator_for(&self.model, &self.rover)
     }
 
     /// Writes the table atomically (temporary file in the same folder, then rename).

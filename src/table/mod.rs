@@ -11,8 +11,8 @@ mod score;
 mod steady;
 
 pub use build::{
-    build, builtin_simulator, candidates, fingerprint, grid_soils, run_count, CandidateSimulator,
-    MODEL_VERSION,
+    build, builtin_simulator, candidates, fingerprint, grid_soils, run_count, simulator_for,
+    CandidateSimulator, MODEL_VERSION,
 };
 pub use grid::{Candidate, CandidateSpec, Grid, RunSpec, TerrainKind};
 pub use lookup::{soil_distance, Cell, Hit, Miss, Query, Table, FORMAT};

@@ -22,10 +22,15 @@ pub struct PlantSimulator {
 impl PlantSimulator {
     /// The shipped rover (`config/rover.yaml`, compiled in), starting in motion.
     pub fn builtin() -> Result<PlantSimulator> {
-        Ok(PlantSimulator {
-            rover: RoverConfig::builtin()?,
+        Ok(PlantSimulator::on(RoverConfig::builtin()?))
+    }
+
+    /// `rover`, starting in motion (the table's start).
+    pub fn on(rover: RoverConfig) -> PlantSimulator {
+        PlantSimulator {
+            rover,
             start: Start::Moving,
-        })
+        }
     }
 
     /// The terrain spec of a cell (`flat`, `slope:DEG`, `bump:HEIGHT`), as `simulate` takes it.
@@ -93,6 +98,10 @@ impl CandidateSimulator for PlantSimulator {
             .actuator
             .check_radius("candidate radius_m", radius_m)?;
         Ok(self.rover.actuator.width_for(radius_m))
+    }
+
+    fn rover(&self) -> Option<&RoverConfig> {
+        Some(&self.rover)
     }
 
     fn inputs(&self) -> String {

@@ -79,9 +79,11 @@ pub fn table() -> Table {
     // Named after the quasi-static model so the fingerprint (which a loaded table must match)
     // is a real one; the metrics are still the hand-made ones above.
     let sim = wheel_reconfig::table::SteadyStateSimulator::default();
+    let rover = wheel_reconfig::plant::RoverConfig::builtin().unwrap();
     Table::new(
-        wheel_reconfig::table::fingerprint(&g, &soils, &sim),
+        wheel_reconfig::table::fingerprint(&g, &soils, &sim, &rover),
         "steady".into(),
+        rover,
         "tests/common".into(),
         g,
         soils,
