@@ -165,6 +165,12 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
 
     let mut ctl = Controller::new(cfg.controller.clone(), Arc::clone(&table), clock.now_ns())?;
     let simulator = simulator_for(&table);
+    if cfg.controller.motor != table.rover.motor {
+        tracing::warn!(
+            "{fqn}: the motor.* parameters differ from the motor of the table's rover; the \
+             feed-forward uses the parameters"
+        );
+    }
     let (sim_tx, mut sim_rx) = mpsc::channel::<(OnDemandKey, SimOutcome)>(4);
     let mut shell = ShellStats::default();
     tracing::info!(
