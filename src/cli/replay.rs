@@ -27,10 +27,10 @@ use crate::table::Table;
 pub struct Args {
     /// A bag (`.mcap` file or rosbag2 directory) or a folder of bags.
     pub bag: PathBuf,
-    /// Look-up table.
-    #[arg(long, default_value = "config/lookup_table.yaml")]
-    pub table: PathBuf,
-    /// Rover configuration (default: the built-in `config/rover.yaml`).
+    /// Look-up table (default: the built-in shipped table, `config/lookup_table.yaml`).
+    #[arg(long)]
+    pub table: Option<PathBuf>,
+    /// Rover configuration (default: the rover the table was built for).
     #[arg(long)]
     pub rover: Option<PathBuf>,
     /// Controller parameters as the node's ROS 2 parameter file (read by the node's own
@@ -76,9 +76,10 @@ pub struct Args {
     /// The default (kept for old command lines): the controller sees the simulated plant.
     #[arg(long, hide = true, conflicts_with = "recorded_wheel_state")]
     pub simulated_wheel_state: bool,
-    /// Wheel radius at the start when the bag has no wheel_state, m.
-    #[arg(long, default_value_t = 0.15)]
-    pub initial_radius: f64,
+    /// Wheel radius at the start when the bag has no wheel_state, m (default: the rover's
+    /// design radius, 0.15 m for the shipped rover).
+    #[arg(long)]
+    pub initial_radius: Option<f64>,
     /// Prefix of the simulated topics in the output bag.
     #[arg(long, default_value = "/replay")]
     pub prefix: String,
@@ -133,13 +134,19 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         crate::error::in_range("--max-gap", g, 0.001, crate::bag::replay::MAX_WINDOW_S)?;
     }
     super::safe_out::install_cleanup();
-    let table = Arc::new(
-        Table::load(&a.table, None).with_context(|| format!("table {}", a.table.display()))?,
-    );
+    let table = Arc::new(match &a.table {
+        Some(p) => Table::load(p, None).with_context(|| format!("table {}", p.display()))?,
+        None => Table::from_yaml(
+            crate::ros::params::BUILTIN_TABLE,
+            "built-in table (config/lookup_table.yaml)",
+            None,
+        )?,
+    });
     let rover = match &a.rover {
         Some(p) => RoverConfig::from_file(p)?,
-        None => RoverConfig::builtin()?,
+        None => table.rover.clone(),
     };
+    let initial_radius_m = a.initial_radius.unwrap_or(rover.geometry.design_radius_m);
     // The node's own parameter loader, so replay and node read the same file the same way.
     let node_file = match &a.params_file {
         Some(p) => Some(p.clone()),
@@ -165,7 +172,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
             wheel_state_hz: a.wheel_state_hz,
             plant_state_hz: a.plant_state_hz,
             use_recorded_wheel_state: a.recorded_wheel_state,
-            initial_radius_m: a.initial_radius,
+            initial_radius_m,
         },
         topics,
         start_s: a.start,
@@ -345,7 +352,8 @@ fn check_paths(a: &Args) -> anyhow::Result<()> {
         "{}: is not a bag: give a .mcap file, a rosbag2 folder or a folder of bags",
         a.bag.display()
     );
-    let mut inputs: Vec<(&str, &Path)> = vec![("BAG", &a.bag), ("--table", &a.table)];
+    let mut inputs: Vec<(&str, &Path)> = vec![("BAG", &a.bag)];
+    inputs.extend(a.table.as_deref().map(|p| ("--table", p)));
     inputs.extend(a.rover.as_deref().map(|p| ("--rover", p)));
     inputs.extend(a.params_file.as_deref().map(|p| ("--params-file", p)));
     inputs.extend(a.baseline.as_deref().map(|p| ("--baseline", p)));

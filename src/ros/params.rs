@@ -14,8 +14,8 @@ use std::path::{Path, PathBuf};
 
 use serde_yaml::Value;
 
-pub use super::names::{domain_id_from, parse_ros_args, resolve, split_args, RosArgs};
 use super::interface;
+pub use super::names::{domain_id_from, parse_ros_args, resolve, split_args, RosArgs};
 use super::names::{split_node_prefix, NodeNames};
 use crate::control::{ControllerParams, StaleAction};
 use crate::error::{Error, Result};
