@@ -97,6 +97,8 @@ fn replay_refuses_a_rover_the_table_was_not_built_for() {
         .args([
             "--table",
             "config/rovers/curiosity_scale_table.yaml",
+            "--rover",
+            "config/rover.yaml",
             "--report",
         ])
         .arg(dir.path().join("r.json"))
@@ -105,6 +107,41 @@ fn replay_refuses_a_rover_the_table_was_not_built_for() {
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("built for another rover"), "{err}");
+}
+
+#[test]
+fn replay_without_rover_runs_the_tables_rover_from_any_directory() {
+    // A bag with no recorded wheel state (it starts at the rover's design radius), replayed
+    // from outside the repository with only the big rover's table named.
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(dir.path())
+        .arg("replay")
+        .arg(path("bags/soil_and_slope"))
+        .arg("--table")
+        .arg(path("config/rovers/curiosity_scale_table.yaml"))
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let big =
+        wheel_reconfig::plant::RoverConfig::from_file(&path("config/rovers/curiosity_scale.yaml"))
+            .unwrap();
+    let mass = r["rover_mass_kg"].as_f64().unwrap();
+    assert!(
+        mass > 500.0,
+        "the table's rover, not the built-in 57 kg one: {mass} kg"
+    );
+    for c in r["reconfigurations"].as_array().unwrap() {
+        let radius = c["to_radius_m"].as_f64().unwrap();
+        big.actuator.check_radius("to_radius_m", radius).unwrap();
+    }
 }
 
 #[test]
