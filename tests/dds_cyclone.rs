@@ -5,10 +5,8 @@
 
 mod common;
 
-use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use serde_json::Value;
@@ -89,41 +87,16 @@ fn run_peer(
     ns: &str,
     env: &[(&str, &str)],
     timeout: Duration,
-    mut on_line: impl FnMut(&str),
+    on_line: impl FnMut(&str),
 ) -> Value {
-    let mut child = Command::new("python3")
-        .arg(Path::new(ROOT).join("tests/py/cyclone_peer.py"))
-        .args([mode, &domain.to_string(), ns])
-        .envs(env.iter().copied())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .unwrap();
-    let stdout = child.stdout.take().unwrap();
-    let (tx, rx) = mpsc::channel();
-    std::thread::spawn(move || {
-        for line in BufReader::new(stdout).lines() {
-            if tx.send(line.unwrap_or_default()).is_err() {
-                break;
-            }
-        }
-    });
-    let end = Instant::now() + timeout;
-    let mut result = None;
-    while Instant::now() < end {
-        match rx.recv_timeout(Duration::from_millis(200)) {
-            Ok(line) if line.starts_with('{') => {
-                result = Some(serde_json::from_str(&line).unwrap());
-                break;
-            }
-            Ok(line) => on_line(&line),
-            Err(mpsc::RecvTimeoutError::Timeout) => {}
-            Err(mpsc::RecvTimeoutError::Disconnected) => break,
-        }
-    }
-    let _ = child.kill();
-    let _ = child.wait();
-    result.unwrap_or_else(|| panic!("peer '{mode}' gave no result within {timeout:?}"))
+    let domain = domain.to_string();
+    common::peer::run_python_peer(
+        "cyclone_peer.py",
+        &[mode, &domain, ns],
+        env,
+        timeout,
+        on_line,
+    )
 }
 
 fn sigterm(p: &Proc) {

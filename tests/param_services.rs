@@ -9,15 +9,11 @@
 
 mod common;
 
-use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use serde_json::{json, Value};
-
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 /// A domain no concurrent run shares (tests/common/domain.rs) and the lock that keeps it ours.
 fn domain() -> (u16, common::domain::Domain) {
@@ -80,38 +76,7 @@ fn start_node(dir: &Path, domain: u16, ns: &str) -> Proc {
 }
 
 fn run_peer(args: &[&str], env: &[(&str, &str)], timeout: Duration) -> Value {
-    let mut child = Command::new("python3")
-        .arg(Path::new(ROOT).join("tests/py/param_peer.py"))
-        .args(args)
-        .envs(env.iter().copied())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .unwrap();
-    let stdout = child.stdout.take().unwrap();
-    let (tx, rx) = mpsc::channel();
-    std::thread::spawn(move || {
-        for line in BufReader::new(stdout).lines() {
-            if tx.send(line.unwrap_or_default()).is_err() {
-                break;
-            }
-        }
-    });
-    let end = Instant::now() + timeout;
-    let mut result = None;
-    while Instant::now() < end {
-        match rx.recv_timeout(Duration::from_millis(200)) {
-            Ok(line) if line.starts_with('{') => {
-                result = Some(serde_json::from_str(&line).unwrap());
-                break;
-            }
-            Ok(_) | Err(mpsc::RecvTimeoutError::Timeout) => {}
-            Err(mpsc::RecvTimeoutError::Disconnected) => break,
-        }
-    }
-    let _ = child.kill();
-    let _ = child.wait();
-    result.unwrap_or_else(|| panic!("param peer {args:?} gave no result within {timeout:?}"))
+    common::peer::run_python_peer("param_peer.py", args, env, timeout, |_| {})
 }
 
 #[test]

@@ -4,6 +4,7 @@
 #![allow(dead_code)]
 
 pub mod domain;
+pub mod peer;
 
 use wheel_reconfig::physics::Soil;
 use wheel_reconfig::table::{
