@@ -5,8 +5,10 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use common::peer::{require_cyclonedds, Proc};
+
+use std::path::Path;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use serde_json::Value;
@@ -14,28 +16,6 @@ use wheel_reconfig::physics::contact::rigid_equilibrium;
 use wheel_reconfig::physics::{Soil, Wheel};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
-
-fn require_cyclonedds() {
-    let out = Command::new("python3")
-        .args(["-c", "import cyclonedds"])
-        .output()
-        .expect("python3 must be installed");
-    assert!(
-        out.status.success(),
-        "the cyclonedds Python package is required (pip install -r tests/requirements.txt): {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-/// Kills the child on drop (the tests never leave a node behind).
-struct Proc(Child, PathBuf);
-
-impl Drop for Proc {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
 
 impl Proc {
     fn log(&self) -> String {

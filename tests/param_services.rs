@@ -9,8 +9,10 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use common::peer::{require_cyclonedds, Proc};
+
+use std::path::Path;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use serde_json::{json, Value};
@@ -19,28 +21,6 @@ use serde_json::{json, Value};
 fn domain() -> (u16, common::domain::Domain) {
     let d = common::domain::domain();
     (d.id, d)
-}
-
-fn require_cyclonedds() {
-    let out = Command::new("python3")
-        .args(["-c", "import cyclonedds"])
-        .output()
-        .expect("python3 must be installed");
-    assert!(
-        out.status.success(),
-        "the cyclonedds Python package is required (pip install -r tests/requirements.txt): {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
-/// Kills the node on drop.
-struct Proc(Child, PathBuf);
-
-impl Drop for Proc {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
 }
 
 fn start_node(dir: &Path, domain: u16, ns: &str) -> Proc {

@@ -55,3 +55,26 @@ pub fn run_python_peer(
     let _ = child.wait();
     result.unwrap_or_else(|| panic!("{script} {args:?} gave no result within {timeout:?}"))
 }
+
+/// Fails with the install hint when the `cyclonedds` Python package is missing.
+pub fn require_cyclonedds() {
+    let out = Command::new("python3")
+        .args(["-c", "import cyclonedds"])
+        .output()
+        .expect("python3 must be installed");
+    assert!(
+        out.status.success(),
+        "the cyclonedds Python package is required (pip install -r tests/requirements.txt): {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// A child process (and its log file) killed on drop: the tests never leave one behind.
+pub struct Proc(pub std::process::Child, pub std::path::PathBuf);
+
+impl Drop for Proc {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
