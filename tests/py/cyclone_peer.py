@@ -314,7 +314,6 @@ def badinput(p, domain):
     end = time.time() + 5.0
     while time.time() < end and not gw.get_matched_subscriptions():
         time.sleep(0.05)
-    time.sleep(0.5)
     for _ in range(3):
         gw.write(Garbage())
     gw.wait_for_acks(duration(seconds=2))
