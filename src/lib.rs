@@ -21,3 +21,4 @@ pub mod plot;
 pub mod replay;
 pub mod ros;
 pub mod table;
+pub mod viz;

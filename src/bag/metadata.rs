@@ -272,3 +272,162 @@ pub(crate) fn qos_v9(profiles: &[super::QosProfile]) -> Value {
         .collect();
     Value::Sequence(list)
 }
+
+/// Version-9 `offered_qos_profiles` list for profile text as found in channel metadata:
+/// integer enums are named; text that already has names is kept; other text gives `[]`.
+pub(crate) fn qos_list_v9(text: &str) -> Value {
+    if let Ok(profiles) = serde_yaml::from_str::<Vec<super::QosProfile>>(text) {
+        return qos_v9(&profiles);
+    }
+    match serde_yaml::from_str::<Value>(text) {
+        Ok(v @ Value::Sequence(_)) => v,
+        _ => Value::Sequence(Vec::new()),
+    }
+}
+
+impl Rosbag2Metadata {
+    /// The `metadata.yaml` text, written as version 9 (what Jazzy writes) whatever
+    /// [`Rosbag2Metadata::version`] says, keys in rosbag2's order.
+    pub fn to_yaml(&self) -> String {
+        fn map(pairs: Vec<(&str, Value)>) -> Value {
+            Value::Mapping(
+                pairs
+                    .into_iter()
+                    .map(|(k, v)| (Value::from(k), v))
+                    .collect(),
+            )
+        }
+        let time = |ns: u64| map(vec![("nanoseconds_since_epoch", Value::from(ns))]);
+        let dur = |ns: u64| map(vec![("nanoseconds", Value::from(ns))]);
+        let topics = self
+            .topics
+            .iter()
+            .map(|t| {
+                map(vec![
+                    (
+                        "topic_metadata",
+                        map(vec![
+                            ("name", Value::from(t.name.as_str())),
+                            ("type", Value::from(t.ros_type.as_str())),
+                            (
+                                "serialization_format",
+                                Value::from(t.serialization_format.as_str()),
+                            ),
+                            ("offered_qos_profiles", qos_list_v9(&t.offered_qos_profiles)),
+                            (
+                                "type_description_hash",
+                                Value::from(t.type_description_hash.clone().unwrap_or_default()),
+                            ),
+                        ]),
+                    ),
+                    ("message_count", Value::from(t.message_count)),
+                ])
+            })
+            .collect();
+        let files = self
+            .files
+            .iter()
+            .map(|f| {
+                map(vec![
+                    ("path", Value::from(f.path.as_str())),
+                    ("starting_time", time(f.starting_time_ns)),
+                    ("duration", dur(f.duration_ns)),
+                    ("message_count", Value::from(f.message_count)),
+                ])
+            })
+            .collect();
+        let custom = if self.custom_data.is_empty() {
+            Value::Null
+        } else {
+            Value::Mapping(
+                self.custom_data
+                    .iter()
+                    .map(|(k, v)| (Value::from(k.as_str()), Value::from(v.as_str())))
+                    .collect(),
+            )
+        };
+        let info = map(vec![
+            ("version", Value::from(METADATA_VERSION)),
+            (
+                "storage_identifier",
+                Value::from(self.storage_identifier.as_str()),
+            ),
+            ("duration", dur(self.duration_ns)),
+            ("starting_time", time(self.starting_time_ns)),
+            ("message_count", Value::from(self.message_count)),
+            ("topics_with_message_count", Value::Sequence(topics)),
+            (
+                "compression_format",
+                Value::from(self.compression_format.as_str()),
+            ),
+            (
+                "compression_mode",
+                Value::from(self.compression_mode.as_str()),
+            ),
+            (
+                "relative_file_paths",
+                Value::Sequence(
+                    self.relative_file_paths
+                        .iter()
+                        .map(|p| Value::from(p.as_str()))
+                        .collect(),
+                ),
+            ),
+            ("files", Value::Sequence(files)),
+            ("custom_data", custom),
+            (
+                "ros_distro",
+                Value::from(self.ros_distro.clone().unwrap_or_default()),
+            ),
+        ]);
+        serde_yaml::to_string(&map(vec![("rosbag2_bagfile_information", info)])).unwrap_or_default()
+    }
+}
+
+#[cfg(test)]
+mod write_tests {
+    use super::*;
+
+    #[test]
+    fn written_metadata_reads_back() {
+        let m = Rosbag2Metadata {
+            version: 9,
+            storage_identifier: "mcap".into(),
+            relative_file_paths: vec!["b_0.mcap".into(), "b_1.mcap".into()],
+            duration_ns: 5,
+            starting_time_ns: 10,
+            message_count: 3,
+            topics: vec![MetadataTopic {
+                name: "/t".into(),
+                ros_type: "p/msg/T".into(),
+                serialization_format: "cdr".into(),
+                offered_qos_profiles: super::super::QosProfile::to_yaml(&[
+                    super::super::QosProfile::latched(1),
+                ]),
+                type_description_hash: Some(String::new()),
+                message_count: 3,
+            }],
+            compression_format: String::new(),
+            compression_mode: String::new(),
+            files: vec![MetadataFile {
+                path: "b_0.mcap".into(),
+                starting_time_ns: 10,
+                duration_ns: 5,
+                message_count: 3,
+            }],
+            custom_data: Vec::new(),
+            ros_distro: Some("jazzy".into()),
+        };
+        let text = m.to_yaml();
+        assert!(text.contains("durability: transient_local"), "{text}");
+        let back = Rosbag2Metadata::parse(Path::new("metadata.yaml"), &text).unwrap();
+        assert_eq!(back.files, m.files);
+        assert_eq!(back.relative_file_paths, m.relative_file_paths);
+        assert_eq!(
+            (back.duration_ns, back.starting_time_ns, back.message_count),
+            (5, 10, 3)
+        );
+        assert_eq!(back.topics[0].message_count, 3);
+        assert_eq!(back.ros_distro.as_deref(), Some("jazzy"));
+    }
+}

@@ -12,12 +12,14 @@ mod qos;
 mod reader;
 pub mod recover;
 pub mod replay;
+mod split;
 mod sqlite;
 mod writer;
 
 pub use info::{info, BagInfo, FileInfo, TopicInfo};
-pub use qos::{QosProfile, QosSummary};
+pub use qos::{QosDuration, QosProfile, QosSummary};
 pub use reader::{BagMessage, BagReader, ChannelInfo};
+pub use split::{SplitLimits, SplitTopic, SplitWriter};
 pub use writer::{BagWriter, TopicId, WriterOptions};
 
 use crate::error::Error;

@@ -8,10 +8,12 @@
 //! built from the `.msg` files with `include_str!` so the two cannot drift.
 
 mod cdr;
+pub mod msg_dir;
 pub mod parameter;
 mod plant;
 mod standard;
 mod validate;
+pub mod visualization;
 mod wheel;
 
 pub use cdr::{decode, decode_payload, encode, encode_payload, CdrError, ENCAPSULATION_CDR_LE};

@@ -17,5 +17,6 @@ pub mod param_services;
 pub mod params;
 pub mod plant_node;
 pub mod qos;
+pub mod raw_reader;
 pub mod record;
 pub mod rosout;
