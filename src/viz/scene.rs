@@ -19,6 +19,66 @@ pub const ODOM: &str = "odom";
 /// The rover body frame, at the centre of gravity, pitched with the rocker.
 pub const BASE_LINK: &str = "base_link";
 
+/// The ground the wheels have touched, as a polyline for the `ground` marker: the ground
+/// height under each wheel centre from successive plant states, in x order, points on one
+/// straight line merged (so flat ground and even slopes cost two points), and only the last
+/// `window_m` behind the rear wheel kept.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GroundTrace {
+    points: Vec<[f64; 2]>,
+    window_m: f64,
+}
+
+impl GroundTrace {
+    pub fn new(window_m: f64) -> GroundTrace {
+        GroundTrace {
+            points: Vec::new(),
+            window_m,
+        }
+    }
+
+    /// Adds the ground under the wheels of `state` (only ground ahead of what is known).
+    pub fn add(&mut self, state: &PlantState) {
+        let n = state.wheel_x_m.len().min(state.ground_y_m.len());
+        let mut under: Vec<[f64; 2]> = (0..n)
+            .map(|i| [state.wheel_x_m[i], state.ground_y_m[i]])
+            .filter(|p| p[0].is_finite() && p[1].is_finite())
+            .collect();
+        under.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        for p in under {
+            if self.points.last().is_some_and(|l| p[0] <= l[0] + 1e-6) {
+                continue;
+            }
+            self.points.push(p);
+            let k = self.points.len();
+            if k >= 3 {
+                let (a, b, c) = (self.points[k - 3], self.points[k - 2], self.points[k - 1]);
+                // Distance of b from the line a–c.
+                let (dx, dy) = (c[0] - a[0], c[1] - a[1]);
+                let off = ((b[0] - a[0]) * dy - (b[1] - a[1]) * dx).abs() / dx.hypot(dy);
+                if off < 1e-4 {
+                    self.points.remove(k - 2);
+                }
+            }
+        }
+        if let Some(rear) = state.wheel_x_m.iter().copied().reduce(f64::min) {
+            // Keep one point behind the window so the line reaches its edge.
+            let cut = self
+                .points
+                .iter()
+                .rposition(|p| p[0] < rear - self.window_m)
+                .unwrap_or(0);
+            if cut > 0 {
+                self.points.drain(..cut);
+            }
+        }
+    }
+
+    pub fn points(&self) -> &[[f64; 2]] {
+        &self.points
+    }
+}
+
 /// How the scene is drawn.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SceneConfig {
@@ -317,6 +377,31 @@ mod tests {
         assert_eq!(ground.points[1].z, 0.3);
         let rocker = m.markers.iter().find(|m| m.ns == "rocker").unwrap();
         assert_eq!(rocker.points.len(), 2);
+    }
+
+    #[test]
+    fn ground_trace_keeps_corners_and_drops_straight_runs() {
+        let mut g = GroundTrace::new(1.0);
+        // Flat to x = 2, then a 0.1 rise per metre.
+        let h = |x: f64| if x < 2.0 { 0.0 } else { 0.1 * (x - 2.0) };
+        for k in 0..400 {
+            let x0 = k as f64 * 0.01;
+            let xs = vec![x0, x0 + 0.7, x0 + 1.3];
+            let s = PlantState {
+                ground_y_m: xs.iter().map(|x| h(*x)).collect(),
+                wheel_x_m: xs,
+                ..PlantState::default()
+            };
+            g.add(&s);
+        }
+        let p = g.points();
+        // Rear wheel at 3.99: the window starts at 2.99 with one point before it (the corner).
+        assert!(p.len() <= 4, "{p:?}");
+        assert!(p.iter().any(|q| (q[0] - 2.0).abs() < 0.011), "{p:?}");
+        assert!((p.last().unwrap()[0] - 5.29).abs() < 1e-9);
+        for q in p {
+            assert!((q[1] - h(q[0])).abs() < 1e-9);
+        }
     }
 
     #[test]
