@@ -52,10 +52,11 @@ fn copy_split(src: &Path, dir: &Path, limits: SplitLimits) -> Vec<Msg> {
     all
 }
 
-fn python_check(path: &Path) -> Value {
+fn python_check(path: &Path, decode: bool) -> Value {
     let out = Command::new("python3")
         .arg(Path::new(ROOT).join("tests/py/record_check.py"))
         .arg(path)
+        .args(if decode { &[][..] } else { &["--counts"][..] })
         .output()
         .unwrap();
     assert!(
@@ -117,7 +118,7 @@ fn size_split_folder_reads_back_everywhere_and_replays_the_same() {
     );
 
     // Independent readers: rosbags (via metadata.yaml) and mcap, every message decoded.
-    let check = python_check(&folder);
+    let check = python_check(&folder, true);
     let mut by_topic = std::collections::BTreeMap::<String, u64>::new();
     for m in &written {
         *by_topic.entry(m.0.clone()).or_default() += 1;
@@ -216,7 +217,7 @@ fn duration_split_files_span_at_most_the_limit() {
         "{starts:?}"
     );
     assert_eq!(messages(&folder), written);
-    let check = python_check(&folder);
+    let check = python_check(&folder, false);
     let n: u64 = check["rosbags"]
         .as_object()
         .unwrap()

@@ -326,6 +326,40 @@ pub fn transforms(state: &PlantState, stamp_ns: u64, cfg: &SceneConfig) -> TFMes
     TFMessage { transforms: out }
 }
 
+/// The picture messages of a run, plant state after plant state (the ground trace grows
+/// with them): what the replay writes to `/replay/markers` and `/tf`.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    trace: GroundTrace,
+    links: Option<Links>,
+    cfg: SceneConfig,
+}
+
+/// Ground kept behind the rear wheel, m.
+const GROUND_WINDOW_M: f64 = 3.0;
+
+impl Scene {
+    /// `links` of the rover's linkage, for drawing pivot A (the rocker is drawn B – front
+    /// wheel without them).
+    pub fn new(links: Option<Links>, cfg: SceneConfig) -> Scene {
+        Scene {
+            trace: GroundTrace::new(GROUND_WINDOW_M),
+            links,
+            cfg,
+        }
+    }
+
+    /// Markers and transforms of `state` at `stamp_ns`.
+    pub fn frame(&mut self, state: &PlantState, stamp_ns: u64) -> (MarkerArray, TFMessage) {
+        self.trace.add(state);
+        let a = self.links.as_ref().and_then(|l| pivot_a(state, l));
+        (
+            markers(state, self.trace.points(), a, stamp_ns, &self.cfg),
+            transforms(state, stamp_ns, &self.cfg),
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

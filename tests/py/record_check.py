@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Reads a recorded bag with independent readers for tests/record_dds.rs and tests/bag_split.rs.
 
-  record_check.py PATH   (a .mcap file or a rosbag2 folder)
+  record_check.py PATH [--counts]   (a .mcap file or a rosbag2 folder; --counts: no decoding)
 
 Prints JSON: {"mcap": {topic: {type, schema_encoding, qos, payloads: [hex], decoded: [..]}},
 "rosbags": {topic: {type, count, qos: [..], decoded: [..]}}, "files": [..]}. The `mcap`
@@ -31,6 +31,9 @@ def plain(v):
     return v
 
 
+COUNTS = "--counts" in sys.argv
+
+
 def read_mcap(files):
     out = {}
     factory = DecoderFactory()
@@ -49,6 +52,8 @@ def read_mcap(files):
                 t = out[ch.topic]
                 t["payloads"].append(msg.data.hex())
                 t["log_times"].append(msg.log_time)
+                if COUNTS:
+                    continue
                 key = (path, schema.id)
                 if key not in decoders:
                     decoders[key] = factory.decoder_for(ch.message_encoding, schema)
@@ -65,6 +70,8 @@ def read_rosbags(path):
         for c, _t, raw in reader.messages():
             t = out[c.topic]
             t["count"] += 1
+            if COUNTS:
+                continue
             t["decoded"].append(plain(reader.deserialize(raw, c.msgtype)))
     return out
 
