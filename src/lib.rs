@@ -20,4 +20,5 @@ pub mod control;
 pub mod plot;
 pub mod replay;
 pub mod ros;
+pub mod shard;
 pub mod table;

@@ -23,6 +23,9 @@ pub enum Command {
     Show(ShowArgs),
     /// Look a terrain up: the choice, where it came from, and its expected slip, power and EGP.
     Lookup(LookupArgs),
+    /// Join the shard files of `table build --shard K/N` into the table one `table build`
+    /// writes (byte-identical).
+    Merge(MergeArgs),
 }
 
 /// Which model simulates the candidates.
@@ -55,6 +58,10 @@ pub struct BuildArgs {
     /// Print a JSON summary instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Build only shard K of N (K from 1; run i of the grid belongs to shard i mod N + 1)
+    /// and write it to --out as a shard file for `table merge`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<crate::shard::Shard>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -111,6 +118,7 @@ pub fn run(command: &Command) -> anyhow::Result<()> {
         Command::Score(a) => run_score(a),
         Command::Show(a) => run_show(a),
         Command::Lookup(a) => run_lookup(a),
+        Command::Merge(a) => run_merge(a),
     }
 }
 
@@ -162,6 +170,9 @@ fn run_build(a: &BuildArgs) -> anyhow::Result<()> {
         "--jobs {jobs}: at most {max_jobs} ({MAX_JOBS_PER_CORE} per core on this machine's \
          {cores}); more threads only add overhead"
     );
+    if let Some(shard) = a.shard {
+        return run_build_shard(a, shard, &grid, &rover, sim.as_ref(), jobs);
+    }
     let runs = run_count(&grid)?;
     let bar = super::safe_out::progress_bar(runs as u64, "runs", a.json);
     let started = std::time::Instant::now();
@@ -593,5 +604,113 @@ fn run_lookup(a: &LookupArgs) -> anyhow::Result<()> {
             t.grid.run.duration_s
         );
     }
+    Ok(())
+}
+
+#[derive(Debug, clap::Args)]
+pub struct MergeArgs {
+    /// Shard files of one `table build --shard K/N` (all N of them, any order).
+    #[arg(required = true, value_name = "SHARD")]
+    pub shards: Vec<PathBuf>,
+    /// Output table file (written atomically).
+    #[arg(long, default_value = "config/lookup_table.yaml")]
+    pub out: PathBuf,
+    /// Print a JSON summary instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The default `--out` of `table build`, which a shard must not overwrite.
+const DEFAULT_TABLE: &str = "config/lookup_table.yaml";
+
+/// `table build --shard K/N`: simulates the slice and writes the shard file.
+fn run_build_shard(
+    a: &BuildArgs,
+    shard: crate::shard::Shard,
+    grid: &Grid,
+    rover: &crate::plant::RoverConfig,
+    sim: &dyn CandidateSimulator,
+    jobs: usize,
+) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        a.out != std::path::Path::new(DEFAULT_TABLE),
+        "--shard {shard} writes a shard file, not a table: give --out FILE (e.g. \
+         shard-{}-of-{}.yaml) and join the shards with `table merge`",
+        shard.index,
+        shard.count
+    );
+    let runs = crate::table::shard_run_count(shard, run_count(grid)?);
+    let bar = super::safe_out::progress_bar(runs as u64, "runs", a.json);
+    let started = std::time::Instant::now();
+    let part = crate::table::build_shard(grid, rover, sim, shard, jobs, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    part.save(&a.out)?;
+    let seconds = started.elapsed().as_secs_f64();
+    if a.json {
+        #[derive(Serialize)]
+        struct BuiltShard {
+            out: String,
+            shard: String,
+            runs: usize,
+            runs_total: usize,
+            jobs: usize,
+            wall_s: f64,
+            fingerprint: String,
+        }
+        return print_json(&BuiltShard {
+            out: a.out.display().to_string(),
+            shard: shard.to_string(),
+            runs,
+            runs_total: part.runs_total,
+            jobs,
+            wall_s: seconds,
+            fingerprint: part.fingerprint,
+        });
+    }
+    println!(
+        "wrote {}: shard {shard}, {runs} of {} runs on {jobs} threads in {seconds:.1} s",
+        a.out.display(),
+        part.runs_total
+    );
+    Ok(())
+}
+
+fn run_merge(a: &MergeArgs) -> anyhow::Result<()> {
+    let inputs: Vec<(&str, &std::path::Path)> =
+        a.shards.iter().map(|p| ("SHARD", p.as_path())).collect();
+    crate::fsio::check_outputs(&inputs, &[("--out", &a.out)])?;
+    super::safe_out::install_cleanup();
+    let shards = a
+        .shards
+        .iter()
+        .map(|p| Ok((p.clone(), crate::table::TableShard::load(p)?)))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let table = crate::table::merge(&shards)?;
+    // The merged table passes the loader's full check before it is written.
+    let text = serde_yaml::to_string(&table)?;
+    Table::from_yaml(&text, &a.out.display().to_string(), None)
+        .context("the merged table does not pass the table check")?;
+    table.save(&a.out)?;
+    if a.json {
+        #[derive(Serialize)]
+        struct Merged {
+            out: String,
+            shards: usize,
+            cells: usize,
+            fingerprint: String,
+        }
+        return print_json(&Merged {
+            out: a.out.display().to_string(),
+            shards: shards.len(),
+            cells: table.cells.len(),
+            fingerprint: table.fingerprint.clone(),
+        });
+    }
+    println!(
+        "wrote {}: {} cells from {} shards",
+        a.out.display(),
+        table.cells.len(),
+        shards.len()
+    );
     Ok(())
 }

@@ -104,6 +104,140 @@ pub fn grid_soils(grid: &Grid) -> Result<Vec<Soil>> {
     grid.soils.iter().map(|s| Soil::resolve(s)).collect()
 }
 
+/// What a build simulates, in table order: every soil × terrain × candidate. Run `i` is
+/// soil `i / (terrains·candidates)`, terrain `(i / candidates) mod terrains`, candidate
+/// `i mod candidates` — the order of the table's cells and of each cell's metrics.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    pub soils: Vec<Soil>,
+    pub terrains: Vec<TerrainKind>,
+    pub candidates: Vec<Candidate>,
+    /// [`fingerprint`] of the build's inputs.
+    pub fingerprint: String,
+    /// [`CandidateSimulator::name`].
+    pub model: String,
+    /// [`CandidateSimulator::inputs`] (everything besides the grid that determines results).
+    pub simulator_inputs: String,
+}
+
+impl Plan {
+    /// Checks the inputs and lists what a build of `grid` for `rover` with `sim` runs. A
+    /// simulator with a rover of its own must simulate `rover`.
+    pub fn new(grid: &Grid, rover: &RoverConfig, sim: &dyn CandidateSimulator) -> Result<Plan> {
+        grid.validate()?;
+        rover.validate()?;
+        if sim.rover().is_some_and(|r| r != rover) {
+            return Err(Error::NoSolution(
+                "the simulator's rover is not the table's rover".into(),
+            ));
+        }
+        let soils = grid_soils(grid)?;
+        Ok(Plan {
+            fingerprint: fingerprint(grid, &soils, sim, rover),
+            candidates: candidates(grid, sim)?,
+            terrains: grid.terrains(),
+            soils,
+            model: sim.name().to_string(),
+            simulator_inputs: sim.inputs(),
+        })
+    }
+
+    /// Number of runs (soils × terrains × candidates).
+    pub fn run_count(&self) -> usize {
+        self.soils.len() * self.terrains.len() * self.candidates.len()
+    }
+
+    /// Soil, terrain and candidate of run `i`.
+    pub fn run(&self, i: usize) -> Option<(&Soil, TerrainKind, Candidate)> {
+        let nc = self.candidates.len();
+        let nt = self.terrains.len();
+        if nc == 0 || nt == 0 || i >= self.run_count() {
+            return None;
+        }
+        let soil = self.soils.get(i / (nt * nc))?;
+        let terrain = *self.terrains.get((i / nc) % nt)?;
+        let candidate = *self.candidates.get(i % nc)?;
+        Some((soil, terrain, candidate))
+    }
+
+    /// Simulates the runs `indices` on `jobs` threads, in that order; `progress` is called
+    /// once per finished run.
+    pub fn simulate(
+        &self,
+        grid: &Grid,
+        sim: &dyn CandidateSimulator,
+        indices: &[usize],
+        jobs: usize,
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<Vec<Metrics>> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(jobs.max(1))
+            .build()
+            .map_err(|e| Error::NoSolution(format!("cannot start {jobs} worker threads: {e}")))?;
+        let never = || false;
+        pool.install(|| {
+            indices
+                .par_iter()
+                .map(|i| {
+                    let (soil, t, c) = self
+                        .run(*i)
+                        .ok_or_else(|| Error::NoSolution(format!("run {i} is not on the grid")))?;
+                    let m = sim.simulate(soil, t, c, &grid.run, &never).map_err(|e| {
+                        Error::NoSolution(format!(
+                            "{} on {t} with r = {} m: {e}",
+                            soil.name, c.radius_m
+                        ))
+                    });
+                    progress();
+                    m
+                })
+                .collect()
+        })
+    }
+
+    /// The table from every run's metrics, in run order.
+    pub fn assemble(
+        &self,
+        grid: &Grid,
+        rover: &RoverConfig,
+        metrics: Vec<Metrics>,
+    ) -> Result<Table> {
+        if metrics.len() != self.run_count() {
+            return Err(Error::NoSolution(format!(
+                "{} run results for a grid of {} runs",
+                metrics.len(),
+                self.run_count()
+            )));
+        }
+        let mut metrics = metrics.into_iter();
+        let mut cells = Vec::with_capacity(self.soils.len() * self.terrains.len());
+        for soil in &self.soils {
+            for t in &self.terrains {
+                let m: Vec<Metrics> = metrics.by_ref().take(self.candidates.len()).collect();
+                cells.push(Cell::new(&soil.name, *t, m, grid, &self.candidates)?);
+            }
+        }
+        Ok(Table::new(
+            self.fingerprint.clone(),
+            self.model.clone(),
+            rover.clone(),
+            made_by(),
+            grid.clone(),
+            self.soils.clone(),
+            self.candidates.clone(),
+            cells,
+        ))
+    }
+}
+
+/// The `made_by` text of tables this build writes: crate and model version.
+pub fn made_by() -> String {
+    format!(
+        "wheel-reconfig {} (model version {MODEL_VERSION})",
+        env!("CARGO_PKG_VERSION")
+    )
+}
+
 /// Builds the table for `rover` on `jobs` threads; `progress` is called once per finished
 /// run. A simulator with a rover of its own must simulate `rover`.
 pub fn build(
@@ -113,69 +247,10 @@ pub fn build(
     jobs: usize,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Table> {
-    grid.validate()?;
-    rover.validate()?;
-    if sim.rover().is_some_and(|r| r != rover) {
-        return Err(Error::NoSolution(
-            "the simulator's rover is not the table's rover".into(),
-        ));
-    }
-    let soils = grid_soils(grid)?;
-    let candidates = candidates(grid, sim)?;
-    let terrains = grid.terrains();
-    let mut runs: Vec<(usize, TerrainKind, Candidate)> = Vec::new();
-    for si in 0..soils.len() {
-        for t in &terrains {
-            runs.extend(candidates.iter().map(|c| (si, *t, *c)));
-        }
-    }
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.max(1))
-        .build()
-        .map_err(|e| Error::NoSolution(format!("cannot start {jobs} worker threads: {e}")))?;
-    let never = || false;
-    let metrics: Vec<Result<Metrics>> = pool.install(|| {
-        runs.par_iter()
-            .map(|(si, t, c)| {
-                let soil = soils
-                    .get(*si)
-                    .ok_or_else(|| Error::NoSolution("soil index".into()))?;
-                let m = sim.simulate(soil, *t, *c, &grid.run, &never).map_err(|e| {
-                    Error::NoSolution(format!(
-                        "{} on {t} with r = {} m: {e}",
-                        soil.name, c.radius_m
-                    ))
-                });
-                progress();
-                m
-            })
-            .collect()
-    });
-    let mut metrics = metrics.into_iter();
-    let mut cells = Vec::with_capacity(soils.len() * terrains.len());
-    for soil in &soils {
-        for t in &terrains {
-            let m: Vec<Metrics> = metrics
-                .by_ref()
-                .take(candidates.len())
-                .collect::<Result<_>>()?;
-            cells.push(Cell::new(&soil.name, *t, m, grid, &candidates)?);
-        }
-    }
-    let made_by = format!(
-        "wheel-reconfig {} (model version {MODEL_VERSION})",
-        env!("CARGO_PKG_VERSION")
-    );
-    Ok(Table::new(
-        fingerprint(grid, &soils, sim, rover),
-        sim.name().to_string(),
-        rover.clone(),
-        made_by,
-        grid.clone(),
-        soils,
-        candidates,
-        cells,
-    ))
+    let plan = Plan::new(grid, rover, sim)?;
+    let all: Vec<usize> = (0..plan.run_count()).collect();
+    let metrics = plan.simulate(grid, sim, &all, jobs, progress)?;
+    plan.assemble(grid, rover, metrics)
 }
 
 /// Number of simulation runs a grid needs.

@@ -8,17 +8,19 @@ pub mod metrics_csv;
 mod ondemand;
 mod plant_sim;
 mod score;
+mod shard;
 mod steady;
 
 pub use build::{
-    build, builtin_simulator, candidates, fingerprint, grid_soils, run_count, simulator_for,
-    CandidateSimulator, MODEL_VERSION,
+    build, builtin_simulator, candidates, fingerprint, grid_soils, made_by, run_count,
+    simulator_for, CandidateSimulator, Plan, MODEL_VERSION,
 };
 pub use grid::{Candidate, CandidateSpec, Grid, RunSpec, TerrainKind};
 pub use lookup::{soil_distance, Cell, Hit, Miss, Query, Table, FORMAT};
 pub use ondemand::{OnDemand, OnDemandKey};
 pub use plant_sim::PlantSimulator;
 pub use score::{score, winner, Goodness, Metrics, Weights};
+pub use shard::{build_shard, merge, shard_run_count, ShardRun, TableShard, SHARD_FORMAT};
 pub use steady::{SteadyStateSimulator, WheelPoint};
 
 use crate::error::Result;
