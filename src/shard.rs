@@ -103,6 +103,23 @@ impl FromStr for Shard {
     }
 }
 
+/// The bags of `shard` of a folder's sorted bags (`bags`: `None` when `path` is one bag, not
+/// a folder); no shard: all of them. A shard of one bag is an error naming it.
+pub fn folder_shard(
+    shard: Option<Shard>,
+    path: &std::path::Path,
+    bags: Option<Vec<std::path::PathBuf>>,
+) -> crate::Result<Option<Vec<std::path::PathBuf>>> {
+    match (shard, bags) {
+        (None, bags) => Ok(bags),
+        (Some(s), Some(bags)) => Ok(Some(s.select(&bags))),
+        (Some(s), None) => Err(crate::Error::NoSolution(format!(
+            "--shard {s}: {} is one bag, not a folder of bags (shards split a folder's bags)",
+            path.display()
+        ))),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -106,6 +106,10 @@ pub struct Args {
     /// Bags replayed at once for a folder (default: all cores); results do not depend on it.
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
     pub jobs: Option<u16>,
+    /// Replay only shard K of N of a folder's bags (sorted; bag i belongs to shard
+    /// i mod N + 1): their outputs and the summary of that slice.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<crate::shard::Shard>,
 }
 
 /// The folder summary.
@@ -194,7 +198,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         a.tolerance.is_none() || gate.baseline.is_some(),
         "--tolerance needs --baseline (the run to compare with)"
     );
-    match bags_in_folder(&a.bag)? {
+    match crate::shard::folder_shard(a.shard, &a.bag, bags_in_folder(&a.bag)?)? {
         None => single(a, &table, &opts, &gate),
         Some(bags) => folder(a, &bags, &table, opts, &gate),
     }
