@@ -86,9 +86,26 @@ struct McapFile {
     library: String,
     summary: mcap::Summary,
     channels: HashMap<u16, Channel>,
+    /// Chunk indexes by the data offset the indexed reader asks for ([`plain_index`]).
     chunks_by_data_offset: HashMap<u64, ChunkIndex>,
     reader: Option<IndexedReader>,
+    /// The chunk record as read from the file (reused).
     chunk_buf: Vec<u8>,
+    /// The decompressed chunk (reused).
+    plain_buf: Vec<u8>,
+    /// zstd context, kept over chunks.
+    zstd: Option<zstd::bulk::Decompressor<'static>>,
+}
+
+/// The index of `ci` as if its chunk were stored uncompressed. The indexed reader is built on
+/// these and handed chunks we have decompressed (once, also for the CRC); it then only copies
+/// them. Its data offsets stay unique (chunk start + a fixed header length).
+fn plain_index(ci: &ChunkIndex) -> ChunkIndex {
+    ChunkIndex {
+        compression: String::new(),
+        compressed_size: ci.uncompressed_size,
+        ..ci.clone()
+    }
 }
 
 /// One storage file as `bag info` describes it.
@@ -298,7 +315,9 @@ impl McapFile {
         }
         let mut chunks_by_data_offset = HashMap::new();
         for ci in &summary.chunk_indexes {
-            let off = ci
+            ci.compressed_data_offset()
+                .map_err(|e| mcap_err(path, "bad chunk index", e))?;
+            let off = plain_index(ci)
                 .compressed_data_offset()
                 .map_err(|e| mcap_err(path, "bad chunk index", e))?;
             chunks_by_data_offset.insert(off, ci.clone());
@@ -314,6 +333,8 @@ impl McapFile {
             chunks_by_data_offset,
             reader: None,
             chunk_buf: Vec::new(),
+            plain_buf: Vec::new(),
+            zstd: None,
         })
     }
 
@@ -404,15 +425,23 @@ impl McapFile {
                 "chunk record does not match its chunk index".into(),
             ));
         }
+        // Decompressed once: for the CRC and for the indexed reader.
+        let raw: &[u8] = match header.compression.as_str() {
+            "" => &data,
+            other => {
+                decompress_into(
+                    other,
+                    &data,
+                    header.uncompressed_size,
+                    &mut self.zstd,
+                    &mut self.plain_buf,
+                )
+                .map_err(corrupt)?;
+                &self.plain_buf
+            }
+        };
         if header.uncompressed_crc != 0 {
-            let crc = match header.compression.as_str() {
-                "" => crc32fast::hash(&data),
-                other => {
-                    let raw =
-                        decompress(other, &data, header.uncompressed_size).map_err(corrupt)?;
-                    crc32fast::hash(&raw)
-                }
-            };
+            let crc = crc32fast::hash(raw);
             if crc != header.uncompressed_crc {
                 return Err(corrupt(format!(
                     "CRC {crc:08x} does not match the recorded {:08x}",
@@ -425,13 +454,17 @@ impl McapFile {
             .as_mut()
             .ok_or_else(|| bag_error(&path, "reader not started"))?;
         reader
-            .insert_chunk_record_data(offset, &data)
+            .insert_chunk_record_data(offset, raw)
             .map_err(|e| corrupt(e.to_string()))
     }
 
     fn start(&mut self) -> Result<()> {
         let opts = IndexedReaderOptions::new().with_record_length_limit(MAX_CHUNK_BYTES as usize);
-        let reader = IndexedReader::new_with_options(&self.summary, opts)
+        let plain = mcap::Summary {
+            chunk_indexes: self.summary.chunk_indexes.iter().map(plain_index).collect(),
+            ..Default::default()
+        };
+        let reader = IndexedReader::new_with_options(&plain, opts)
             .map_err(|e| mcap_err(&self.path, "cannot index the bag", e))?;
         self.reader = Some(reader);
         Ok(())
@@ -482,20 +515,36 @@ impl McapFile {
     }
 }
 
-/// Decompresses a chunk body (zstd or lz4) of exactly `size` bytes, without trusting
-/// anything inside it.
-fn decompress(compression: &str, data: &[u8], size: u64) -> std::result::Result<Vec<u8>, String> {
+/// Decompresses a chunk body (zstd or lz4) of exactly `size` bytes into `out` (reused, as is
+/// the zstd context), without trusting anything inside it.
+fn decompress_into(
+    compression: &str,
+    data: &[u8],
+    size: u64,
+    zstd_ctx: &mut Option<zstd::bulk::Decompressor<'static>>,
+    out: &mut Vec<u8>,
+) -> std::result::Result<(), String> {
     let size = usize::try_from(size).map_err(|_| "uncompressed size too large".to_string())?;
-    let out = match compression {
-        "zstd" => zstd::bulk::decompress(data, size).map_err(|e| format!("zstd: {e}"))?,
+    out.clear();
+    match compression {
+        "zstd" => {
+            let ctx = match zstd_ctx {
+                Some(c) => c,
+                None => zstd_ctx
+                    .insert(zstd::bulk::Decompressor::new().map_err(|e| format!("zstd: {e}"))?),
+            };
+            out.reserve_exact(size);
+            // Writes at most `out`'s capacity: a frame larger than the header says fails.
+            ctx.decompress_to_buffer(data, out)
+                .map_err(|e| format!("zstd: {e}"))?;
+        }
         "lz4" => {
             let mut dec = lz4::Decoder::new(data).map_err(|e| format!("lz4: {e}"))?;
-            let mut out = Vec::with_capacity(size);
+            out.reserve_exact(size);
             (&mut dec)
                 .take(size as u64 + 1)
-                .read_to_end(&mut out)
+                .read_to_end(out)
                 .map_err(|e| format!("lz4: {e}"))?;
-            out
         }
         other => return Err(format!("unsupported compression '{other}'")),
     };
@@ -505,7 +554,7 @@ fn decompress(compression: &str, data: &[u8], size: u64) -> std::result::Result<
             out.len()
         ));
     }
-    Ok(out)
+    Ok(())
 }
 
 /// One zstd-compressed payload, at most [`MAX_CHUNK_BYTES`] once decompressed.

@@ -8,7 +8,7 @@
 
 use super::{bag_error, QosProfile, MESSAGE_ENCODING, PROFILE, ROSBAG2_METADATA, SCHEMA_ENCODING};
 use crate::error::{Error, Result};
-use crate::msgs::{encode_payload, RosMessage};
+use crate::msgs::{encode_payload_into, RosMessage};
 use mcap::records::{op, MessageHeader, Metadata};
 use std::collections::BTreeMap;
 use std::fs::File;
@@ -65,6 +65,8 @@ pub struct BagWriter {
     chunk_start_ns: Option<u64>,
     /// The bag folder when written by [`BagWriter::create_folder`] (gets `metadata.yaml`).
     folder: Option<PathBuf>,
+    /// Reused CDR buffer of [`BagWriter::write`] (no allocation per message).
+    scratch: Vec<u8>,
 }
 
 fn werr(path: &Path, e: mcap::McapError) -> Error {
@@ -113,6 +115,7 @@ impl BagWriter {
             time_range: None,
             chunk_start_ns: None,
             folder: None,
+            scratch: Vec::new(),
         })
     }
 
@@ -256,9 +259,12 @@ impl BagWriter {
         log_time_ns: u64,
         msg: &T,
     ) -> Result<()> {
-        let data = encode_payload(msg)
-            .map_err(|e| bag_error(&self.path, format!("cannot encode {}: {e}", T::ros_type())))?;
-        self.write_raw(topic, log_time_ns, &data)
+        let mut data = std::mem::take(&mut self.scratch);
+        let written = encode_payload_into(msg, &mut data)
+            .map_err(|e| bag_error(&self.path, format!("cannot encode {}: {e}", T::ros_type())))
+            .and_then(|()| self.write_raw(topic, log_time_ns, &data));
+        self.scratch = data;
+        written
     }
 
     /// The rosbag2 `metadata.yaml` content (version 9: `offered_qos_profiles` as a list

@@ -64,11 +64,23 @@ fn decode_body<T: DeserializeOwned, BO: byteorder::ByteOrder>(body: &[u8]) -> Re
 
 /// Encodes `value` as a ROS 2 payload: `00 01 00 00` + little-endian CDR body.
 pub fn encode_payload<T: Serialize>(value: &T) -> Result<Vec<u8>, CdrError> {
-    let body = encode(value)?;
-    let mut out = Vec::with_capacity(body.len() + 4);
-    out.extend_from_slice(&ENCAPSULATION_CDR_LE);
-    out.extend_from_slice(&body);
+    let mut out = Vec::new();
+    encode_payload_into(value, &mut out)?;
     Ok(out)
+}
+
+/// [`encode_payload`] into `out` (cleared first), so a caller that keeps `out` encodes
+/// without allocating once it has grown to the largest message. The body's alignment counts
+/// from the end of the header, as the serializer counts its own bytes.
+pub fn encode_payload_into<T: Serialize>(value: &T, out: &mut Vec<u8>) -> Result<(), CdrError> {
+    out.clear();
+    out.extend_from_slice(&ENCAPSULATION_CDR_LE);
+    cdr_encoding::to_writer::<T, LittleEndian, _>(&mut *out, value).map_err(|source| {
+        CdrError::Body {
+            ros_type: std::any::type_name::<T>().to_string(),
+            source,
+        }
+    })
 }
 
 /// Decodes a ROS 2 payload (little- or big-endian plain CDR); never panics on bad bytes.
@@ -80,5 +92,35 @@ pub fn decode_payload<T: DeserializeOwned>(payload: &[u8]) -> Result<T, CdrError
         ENCAPSULATION_CDR_LE => decode_body::<T, LittleEndian>(body),
         ENCAPSULATION_CDR_BE => decode_body::<T, byteorder::BigEndian>(body),
         other => Err(CdrError::Encapsulation(other)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::msgs::{Header, WheelState};
+
+    /// The reused-buffer encoder gives the header + the body `cdr-encoding` writes alone
+    /// (alignment counted from the body, not the buffer), whatever the buffer held before.
+    #[test]
+    fn encoding_into_a_reused_buffer_is_header_plus_body() {
+        let mut buf = vec![0xAB; 1000];
+        for n in [0usize, 1, 3, 6, 13] {
+            let m = WheelState {
+                header: Header::at(123_456_789, "base_link"),
+                name: (0..n).map(|i| "w".repeat(i + 1)).collect(),
+                radius_m: vec![0.15; n],
+                width_m: vec![0.2; n],
+                angular_velocity_rad_s: vec![0.7; n],
+                motor_current_a: vec![1.0; n],
+                duty_cycle: vec![50.0; n],
+                actuator_status: vec![1; n],
+            };
+            encode_payload_into(&m, &mut buf).unwrap();
+            let mut want = ENCAPSULATION_CDR_LE.to_vec();
+            want.extend(encode(&m).unwrap());
+            assert_eq!(buf, want, "{n} wheels");
+            assert_eq!(decode_payload::<WheelState>(&buf).unwrap(), m);
+        }
     }
 }

@@ -14,7 +14,10 @@ mod standard;
 mod validate;
 mod wheel;
 
-pub use cdr::{decode, decode_payload, encode, encode_payload, CdrError, ENCAPSULATION_CDR_LE};
+pub use cdr::{
+    decode, decode_payload, encode, encode_payload, encode_payload_into, CdrError,
+    ENCAPSULATION_CDR_LE,
+};
 pub use plant::PlantState;
 pub use standard::{Clock, DiagnosticArray, DiagnosticStatus, Header, KeyValue, Time};
 pub use validate::{check_finite, check_lengths, Validate};

@@ -37,37 +37,52 @@ pub fn check_lengths(ty: &str, names: usize, arrays: &[(&str, usize)]) -> Result
     Ok(())
 }
 
+/// Checks every value of a per-wheel array; the field name `Type.field[i]` is only built
+/// for a value that fails (a valid message costs no allocation or formatting).
 fn each(
     ty: &str,
     field: &str,
     values: &[f64],
-    check: impl Fn(String, f64) -> Result<f64>,
+    check: impl Fn(&'static str, f64) -> Result<f64>,
 ) -> Result<()> {
     for (i, v) in values.iter().enumerate() {
-        check(format!("{ty}.{field}[{i}]"), *v)?;
+        if let Err(e) = check("", *v) {
+            return Err(rename(e, format!("{ty}.{field}[{i}]")));
+        }
     }
     Ok(())
 }
 
-fn duty(what: String, v: f64) -> Result<f64> {
+/// The error of a check made with an empty name, with its name.
+fn rename(e: Error, name: String) -> Error {
+    match e {
+        Error::InvalidParameter { value, reason, .. } => Error::InvalidParameter {
+            what: name,
+            value,
+            reason,
+        },
+        other => other,
+    }
+}
+
+fn duty(what: &'static str, v: f64) -> Result<f64> {
     in_range(what, v, -100.0, 100.0)
 }
 
 impl Validate for SoilParameters {
     fn validate(&self) -> Result<()> {
-        let t = "SoilParameters";
-        positive(format!("{t}.n"), self.n)?;
-        check_finite(format!("{t}.kc"), self.kc)?;
-        non_negative(format!("{t}.kphi"), self.kphi)?;
-        non_negative(format!("{t}.cohesion_pa"), self.cohesion_pa)?;
+        positive("SoilParameters.n", self.n)?;
+        check_finite("SoilParameters.kc", self.kc)?;
+        non_negative("SoilParameters.kphi", self.kphi)?;
+        non_negative("SoilParameters.cohesion_pa", self.cohesion_pa)?;
         in_range(
-            format!("{t}.friction_angle_deg"),
+            "SoilParameters.friction_angle_deg",
             self.friction_angle_deg,
             0.0,
             89.0,
         )?;
-        positive(format!("{t}.shear_modulus_m"), self.shear_modulus_m)?;
-        positive(format!("{t}.unit_weight_n_m3"), self.unit_weight_n_m3)?;
+        positive("SoilParameters.shear_modulus_m", self.shear_modulus_m)?;
+        positive("SoilParameters.unit_weight_n_m3", self.unit_weight_n_m3)?;
         // The one rule for estimates: what the controller and the replay ground accept.
         crate::physics::Soil::from_estimate("", &self.estimate())?;
         Ok(())
@@ -76,15 +91,14 @@ impl Validate for SoilParameters {
 
 impl Validate for TerrainClass {
     fn validate(&self) -> Result<()> {
-        let t = "TerrainClass";
         in_range(
-            format!("{t}.confidence"),
+            "TerrainClass.confidence",
             f64::from(self.confidence),
             0.0,
             1.0,
         )?;
-        in_range(format!("{t}.slope_deg"), self.slope_deg, -90.0, 90.0)?;
-        non_negative(format!("{t}.obstacle_height_m"), self.obstacle_height_m)?;
+        in_range("TerrainClass.slope_deg", self.slope_deg, -90.0, 90.0)?;
+        non_negative("TerrainClass.obstacle_height_m", self.obstacle_height_m)?;
         let unlabelled = self.soil.is_empty() || self.soil == "unknown";
         if unlabelled && !self.has_soil_parameters {
             return Err(Error::UnknownName {
@@ -153,14 +167,14 @@ impl Validate for WheelReconfig {
         each(t, "width_m", &self.width_m, positive)?;
         if self.source > WheelReconfig::HOLD {
             return Err(Error::InvalidParameter {
-                what: format!("{t}.source"),
+                what: "WheelReconfig.source".into(),
                 value: f64::from(self.source),
                 reason: "must be TABLE (0), SIMULATED (1), FALLBACK (2) or HOLD (3)".into(),
             });
         }
-        in_range(format!("{t}.expected_slip"), self.expected_slip, -1.0, 1.0)?;
-        non_negative(format!("{t}.expected_power_w"), self.expected_power_w)?;
-        non_negative(format!("{t}.expected_egp_pa"), self.expected_egp_pa)?;
+        in_range("WheelReconfig.expected_slip", self.expected_slip, -1.0, 1.0)?;
+        non_negative("WheelReconfig.expected_power_w", self.expected_power_w)?;
+        non_negative("WheelReconfig.expected_egp_pa", self.expected_egp_pa)?;
         Ok(())
     }
 }
