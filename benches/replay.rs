@@ -4,6 +4,10 @@
 //! must not grow with the bag's length. Also the plant-step halving check on the replay: the
 //! run metrics at `dt` and `dt/2` must agree within 1 %.
 //!
+//! Beside each replay, the same run's baseline for its I/O: reading every message of the bag,
+//! decoding and validating it as the replay does, without controller or plant (its real-time
+//! factor and its share of the replay's wall time).
+//!
 //! `cargo bench --bench replay` (`-- --quick`: the 10-minute bag only; `-- --minutes N`: also
 //! an N-minute bag).
 
@@ -70,6 +74,25 @@ fn generate(path: &Path, minutes: u64) {
         w.write(ws, ns, &m).expect("write");
     }
     w.finish().expect("finish");
+}
+
+/// Wall seconds to read, decode and validate every message of `bag` (the replay's input I/O).
+fn io_only(bag: &Path) -> (f64, u64) {
+    use wheel_reconfig::bag::BagReader;
+    use wheel_reconfig::msgs::Validate;
+    let start = Instant::now();
+    let mut r = BagReader::open(bag).expect("bag");
+    let mut n = 0u64;
+    while let Some(m) = r.next_message().expect("message") {
+        let ok = if &*m.topic == "/terrain_class" {
+            m.decode::<TerrainClass>().map(|t| t.validate().is_ok())
+        } else {
+            m.decode::<WheelState>().map(|w| w.validate().is_ok())
+        };
+        assert!(ok.unwrap_or(false), "bad message in {}", bag.display());
+        n += 1;
+    }
+    (start.elapsed().as_secs_f64(), n)
 }
 
 fn vm_hwm_kb() -> u64 {
@@ -164,6 +187,15 @@ fn main() {
         }
         let r = spawn(&bag, &dir.join(format!("out_{min}min.mcap")), 0.005);
         println!("replay {min:>2} min bag, dt 5 ms: {r}");
+        let (io_s, n) = io_only(&bag);
+        let replay_s = r["wall_s"].as_f64().unwrap_or(f64::NAN);
+        println!(
+            "  same-run baseline, read + decode + validate only: {n} messages in {io_s:.3} s \
+             ({:.0}x real time, {:.0} messages/s; {:.1} % of the replay's wall time)",
+            min as f64 * 60.0 / io_s,
+            n as f64 / io_s,
+            100.0 * io_s / replay_s
+        );
         results.push((min, r));
     }
     let base = &results[0].1;
