@@ -54,12 +54,18 @@ impl Shard {
 
     /// Whether item `i` (0-based) of the list belongs to this shard.
     pub fn contains(&self, i: usize) -> bool {
-        i % self.count == self.index - 1
+        self.count > 0 && i % self.count == self.index.wrapping_sub(1)
     }
 
     /// The indices of this shard's items in a list of `len`, ascending.
     pub fn indices(&self, len: usize) -> impl Iterator<Item = usize> {
-        (self.index - 1..len).step_by(self.count)
+        // An unchecked shard (fields set by hand, K or N 0) yields nothing rather than panic.
+        let start = if self.index == 0 || self.count == 0 {
+            len
+        } else {
+            self.index - 1
+        };
+        (start..len).step_by(self.count.max(1))
     }
 
     /// This shard's items of `items`, in order.
@@ -161,6 +167,10 @@ mod tests {
                 }
                 assert!(seen.iter().all(|c| *c == 1), "len {len}, n {n}");
             }
+        }
+        for bad in [Shard { index: 0, count: 3 }, Shard { index: 1, count: 0 }] {
+            assert_eq!(bad.indices(10).count(), 0);
+            assert!(!bad.contains(0));
         }
     }
 }

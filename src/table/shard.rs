@@ -141,6 +141,7 @@ impl TableShard {
         let s: TableShard =
             serde_yaml::from_str(&text).map_err(|e| Error::yaml_in(path, &text, &e))?;
         Shard::new(s.shard.index, s.shard.count).map_err(|e| refuse(path, e.to_string()))?;
+        s.grid.validate().map_err(|e| refuse(path, e.to_string()))?;
         if s.made_by != made_by() {
             return Err(refuse(
                 path,
@@ -215,8 +216,11 @@ pub fn merge(shards: &[(PathBuf, TableShard)]) -> Result<Table> {
                 ),
             ));
         }
-        let slot = by_index
-            .get_mut(s.shard.index - 1)
+        let slot = s
+            .shard
+            .index
+            .checked_sub(1)
+            .and_then(|i| by_index.get_mut(i))
             .ok_or_else(|| refuse(path, format!("shard {} is out of range", s.shard)))?;
         if let Some(other) = slot {
             return Err(refuse(
