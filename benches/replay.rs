@@ -11,11 +11,11 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
 
-use wheel_reconfig::bag::replay::{replay, ReplayOptions, Topics};
 use wheel_reconfig::bag::{BagWriter, QosProfile, WriterOptions};
 use wheel_reconfig::control::ControllerParams;
 use wheel_reconfig::msgs::{Header, TerrainClass, WheelState, DEFAULT_WHEEL_NAMES};
 use wheel_reconfig::plant::RoverConfig;
+use wheel_reconfig::replay::run::{replay, ReplayOptions, Topics};
 use wheel_reconfig::replay::ReplayConfig;
 use wheel_reconfig::table::{SteadyStateSimulator, Table};
 

@@ -11,7 +11,6 @@ pub mod metadata;
 mod qos;
 mod reader;
 pub mod recover;
-pub mod replay;
 mod sqlite;
 mod writer;
 

@@ -1,5 +1,5 @@
 //! `wheel-reconfig replay BAG`: regression-test the controller against recorded bags with
-//! the full plant model (see `crate::bag::replay` for what is read and written).
+//! the full plant model (see `crate::replay::run` for what is read and written).
 //!
 //! BAG is one bag (a `.mcap` file, or a rosbag2 directory with `metadata.yaml` or split
 //! `.mcap` files) or a folder of bags (every sub-directory that is a bag, and every `.mcap`
@@ -13,12 +13,12 @@ use anyhow::Context;
 use serde::Serialize;
 
 use super::output::{print_json, print_table};
-use crate::bag::replay::{replay, ReplayOptions, Topics};
 use crate::plant::RoverConfig;
 use crate::plot::{line_chart, panels, Panel, Series};
 use crate::replay::compare::Tolerances;
 use crate::replay::gate::{bag_name, Baseline, GateFailed, GateReport, Verdict};
 use crate::replay::report::ReplayReport;
+use crate::replay::run::{replay, ReplayOptions, Topics};
 use crate::replay::{Plots, ReplayConfig};
 use crate::table::Table;
 
@@ -131,7 +131,7 @@ struct GateArgs {
 pub fn run(a: &Args) -> anyhow::Result<()> {
     check_paths(a)?;
     if let Some(g) = a.max_gap {
-        crate::error::in_range("--max-gap", g, 0.001, crate::bag::replay::MAX_WINDOW_S)?;
+        crate::error::in_range("--max-gap", g, 0.001, crate::replay::run::MAX_WINDOW_S)?;
     }
     super::safe_out::install_cleanup();
     let table = Arc::new(match &a.table {

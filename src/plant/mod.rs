@@ -1,11 +1,13 @@
 //! Rocker-bogie plant (thesis 4.4–4.5): geometry and mass model, terrain and courses, wheel
 //! actuator, forward dynamics and the stepping API that the table builder, the node, the HIL
-//! plant and the bag replay drive.
+//! plant and the bag replay drive; [`io`] is the one adapter between the rover's messages and
+//! the plant.
 
 mod actuator;
 mod config;
 mod dynamics;
 pub mod geometry;
+pub mod io;
 mod metrics;
 mod sim;
 pub mod terrain;

@@ -1,7 +1,7 @@
 //! Bag replay core: the recorded terrain stream (and wheel state, when recorded)
 //! drives the same [`Controller`] as the live node, and the full rocker-bogie plant runs
 //! against its commands on a fixed step, deterministically. No I/O here: the shell
-//! (`crate::bag::replay`) reads the bag, calls [`Engine`] in log-time order and writes what
+//! ([`run`]) reads the bag, calls [`Engine`] in log-time order and writes what
 //! comes out through an [`Emit`] sink.
 //!
 //! Time: everything runs on the bag's log time. Before each input at time T the engine runs
@@ -13,15 +13,15 @@
 //! in static equilibrium on that ground ([`ground`]); invalid and low-confidence messages do
 //! not change the ground.
 //!
-//! Wheels: the plant is the thesis's planar one-side model (rear, middle, front). Names
-//! containing `rear`, `middle` or `front` map to those wheels (both sides see the same
-//! wheel); other names map by position modulo 3. Duty commands for one plant wheel are
-//! averaged over the names that map to it.
+//! Wheels: the controller's `wheel_names` map onto the planar plant by the rover adapter's
+//! rule (`crate::plant::io`: a name says front, middle or rear; a PWM setpoint is applied
+//! whole, the duties of a pair averaged, or refused), the same rule as the HIL plant node's.
 
 pub mod compare;
 pub mod gate;
 pub mod ground;
 pub mod report;
+pub mod run;
 pub mod trace;
 pub mod wheel_watch;
 
@@ -31,10 +31,10 @@ use std::sync::Arc;
 use crate::control::{Controller, ControllerParams, Request, SimOutcome, Step};
 use crate::error::{in_range, Result};
 use crate::msgs::{
-    Header, PlantState as PlantStateMsg, PwmSetpoint, TerrainClass, Validate, WheelReconfig,
-    WheelState,
+    PlantState as PlantStateMsg, PwmSetpoint, TerrainClass, Validate, WheelReconfig, WheelState,
 };
 use crate::physics::Soil;
+use crate::plant::io::{self, WheelMap};
 use crate::plant::{ActuatorStatus, Drive, Plant, RoverConfig, Setup, Start, StuckDetector};
 use crate::table::{CandidateSimulator, OnDemand, OnDemandKey, Table, TerrainKind};
 use ground::{Ground, GroundSpec};
@@ -81,6 +81,7 @@ impl ReplayConfig {
     pub fn validate(&self) -> Result<()> {
         self.params.validate()?;
         self.rover.validate()?;
+        WheelMap::new("wheel_names", &self.params.wheel_names)?;
         // Bounded work: a step or period that rounds to nothing would never advance.
         in_range("--dt (plant step, s)", self.dt_s, MIN_DT_S, MAX_DT_S)?;
         in_range("--tick-hz", self.tick_hz, MIN_RATE_HZ, MAX_RATE_HZ)?;
@@ -147,19 +148,6 @@ impl Plots {
     }
 }
 
-/// Which plant wheel (0 rear, 1 middle, 2 front) a wheel name stands for.
-pub fn plant_wheel(name: &str, position: usize) -> usize {
-    if name.contains("rear") {
-        0
-    } else if name.contains("middle") {
-        1
-    } else if name.contains("front") {
-        2
-    } else {
-        position % 3
-    }
-}
-
 /// The soil a terrain message puts on the ground: a built-in or table soil by label, else
 /// its estimated parameters ([`Soil::from_estimate`], the controller's rule), else `None`.
 pub fn ground_soil(msg: &TerrainClass, table: &Table) -> Option<Soil> {
@@ -220,6 +208,7 @@ pub struct Engine {
     table: Arc<Table>,
     sim: Box<dyn CandidateSimulator>,
     controller: Controller,
+    wheels: WheelMap,
     plant: Option<Plant>,
     ground: Option<Ground>,
     bag_start_ns: u64,
@@ -293,6 +282,7 @@ impl Engine {
             None => sim,
         };
         let controller = Controller::new(cfg.params.clone(), table.clone(), window_start_ns)?;
+        let wheels = WheelMap::new("wheel_names", &cfg.params.wheel_names)?;
         let dt_ns = ns_of_s(cfg.dt_s);
         let tick_ns = ns_of_s(1.0 / cfg.tick_hz);
         let ws_ns = ns_of_s(1.0 / cfg.wheel_state_hz);
@@ -302,6 +292,7 @@ impl Engine {
             table,
             sim,
             controller,
+            wheels,
             plant: None,
             ground: None,
             bag_start_ns,
@@ -459,31 +450,14 @@ impl Engine {
         }
     }
 
-    /// A simulated WheelState of every configured wheel from the plant.
+    /// A simulated WheelState of every configured wheel from the plant (the adapter's
+    /// builder).
     fn simulated_wheel_state(&self) -> Option<WheelState> {
         let plant = self.plant.as_ref()?;
-        let st = plant.state();
-        let status = match st.actuator {
-            ActuatorStatus::Idle => WheelState::IDLE,
-            ActuatorStatus::Moving => WheelState::MOVING,
-            ActuatorStatus::Fault => WheelState::FAULT,
-        };
-        let names = &self.cfg.params.wheel_names;
-        let mut ws = WheelState {
-            header: Header::at(self.now_ns, self.cfg.params.frame_id.clone()),
-            name: names.clone(),
-            ..Default::default()
-        };
-        for (i, n) in names.iter().enumerate() {
-            let w = st.wheels.get(plant_wheel(n, i))?;
-            ws.radius_m.push(st.radius_m);
-            ws.width_m.push(st.width_m);
-            ws.angular_velocity_rad_s.push(w.omega_rad_s);
-            ws.motor_current_a.push(w.motor.current_a);
-            ws.duty_cycle.push(w.duty_pct);
-            ws.actuator_status.push(status);
-        }
-        Some(ws)
+        Some(
+            self.wheels
+                .wheel_state(plant.state(), self.now_ns, &self.cfg.params.frame_id),
+        )
     }
 
     fn publish_wheel_state(&mut self, out: &mut dyn Emit) -> Result<()> {
@@ -502,41 +476,14 @@ impl Engine {
             return Ok(());
         };
         let st = plant.state();
-        let m = plant.metrics();
         let t = self.secs(self.now_ns);
         let w = &st.wheels;
-        let msg = PlantStateMsg {
-            header: Header::at(self.now_ns, self.cfg.params.frame_id.clone()),
-            time_s: plant.time_s(),
-            pivot_b_x_m: st.pivot_b_m[0],
-            pivot_b_y_m: st.pivot_b_m[1],
-            cg_x_m: st.cg_m[0],
-            cg_y_m: st.cg_m[1],
-            pitch_deg: st.pitch_deg,
-            bogie_deg: st.bogie_deg,
-            radius_m: st.radius_m,
-            width_m: st.width_m,
-            actuator_status: match st.actuator {
-                ActuatorStatus::Idle => 0,
-                ActuatorStatus::Moving => 1,
-                ActuatorStatus::Fault => 2,
-            },
-            power_w: st.power_w,
-            energy_j: m.energy_j,
-            distance_m: m.distance_m,
-            wheel_name: vec!["rear".into(), "middle".into(), "front".into()],
-            wheel_x_m: w.iter().map(|w| w.centre_m[0]).collect(),
-            wheel_y_m: w.iter().map(|w| w.centre_m[1]).collect(),
-            ground_y_m: w.iter().map(|w| ground.height(w.centre_m[0])).collect(),
-            sinkage_m: w.iter().map(|w| w.sinkage_m).collect(),
-            slip: w.iter().map(|w| w.slip).collect(),
-            drawbar_pull_n: w.iter().map(|w| w.drawbar_pull_n).collect(),
-            normal_force_n: w.iter().map(|w| w.normal_force_n).collect(),
-            motor_torque_nm: w.iter().map(|w| w.motor.torque_nm).collect(),
-            motor_power_w: w.iter().map(|w| w.motor.power_w).collect(),
-            egp_pa: w.iter().map(|w| w.egp_pa).collect(),
-            duty_cycle: w.iter().map(|w| w.duty_pct).collect(),
-        };
+        let msg = io::plant_state(
+            plant,
+            &|x| ground.height(x),
+            self.now_ns,
+            &self.cfg.params.frame_id,
+        );
         let p = &mut self.plots;
         if let Some(f) = w.get(2) {
             p.ground.push(f.centre_m[0], ground.height(f.centre_m[0]));
@@ -658,26 +605,17 @@ impl Engine {
         }
     }
 
+    /// Applies a PWM setpoint by the adapter's duty rule ([`WheelMap::duties`]); a refused
+    /// one leaves the duties and is reported.
     fn apply_pwm(&mut self, pwm: &PwmSetpoint) {
         let Some(p) = self.plant.as_mut() else {
             return;
         };
-        let mut sum = [0.0; 3];
-        let mut n = [0u32; 3];
-        for (i, (name, d)) in pwm.name.iter().zip(&pwm.duty_cycle).enumerate() {
-            let k = plant_wheel(name, i);
-            if let (Some(s), Some(c)) = (sum.get_mut(k), n.get_mut(k)) {
-                *s += d.clamp(-100.0, 100.0);
-                *c += 1;
-            }
-        }
-        let mut duty = p.duty();
-        for ((d, s), c) in duty.iter_mut().zip(sum).zip(n) {
-            if c > 0 {
-                *d = s / f64::from(c);
-            }
-        }
-        if let Err(e) = p.set_duty(duty) {
+        let applied = self
+            .wheels
+            .duties(pwm, p.duty())
+            .and_then(|d| p.set_duty(d).map_err(|e| e.to_string()));
+        if let Err(e) = applied {
             let msg = format!("PWM setpoint refused by the plant: {e}");
             self.warn(&msg);
         }

@@ -21,16 +21,13 @@ use super::params::{self, InputQos, RosArgs};
 use super::{dds, interface, qos};
 use crate::error::{Error, Result};
 use crate::msgs::{
-    check_lengths, Clock, Header, PwmSetpoint, RosMessage, TerrainClass, Time, Validate,
-    WheelReconfig, WheelState, DEFAULT_WHEEL_NAMES,
+    Clock, Header, PwmSetpoint, RosMessage, TerrainClass, Time, Validate, WheelReconfig,
+    WheelState, DEFAULT_WHEEL_NAMES,
 };
-use crate::physics::{Motor, Soil};
+use crate::physics::Soil;
+use crate::plant::io::WheelMap;
 use crate::plant::terrain::CourseSpec;
 use crate::plant::{ActuatorStatus, Drive, Plant, RoverConfig, Setup, Start, Terrain};
-
-/// Plant wheel index (0 rear, 1 middle, 2 front: thesis Fig. 4.8) of each of the six
-/// published wheels, in [`DEFAULT_WHEEL_NAMES`] order; the modelled side is mirrored.
-pub const WHEEL_POSITION: [usize; 6] = [2, 1, 0, 2, 1, 0];
 
 /// Absolute topic names of the plant.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
@@ -169,15 +166,8 @@ impl PlantNodeConfig {
         if let Some(t) = self.fault_for_s {
             check("--fault-for", t, 1e-3, 1e7)?;
         }
-        if self.wheel_names.len() != WHEEL_POSITION.len() {
-            return Err(cfg_err(
-                "--wheel-names",
-                format!(
-                    "{} names given; the plant publishes six (front, middle, rear; left then right)",
-                    self.wheel_names.len()
-                ),
-            ));
-        }
+        // The wheel-name rule of the rover adapter (crate::plant::io).
+        WheelMap::new("--wheel-names", &self.wheel_names)?;
         Ok(())
     }
 }
@@ -271,6 +261,7 @@ pub struct HilPlant {
     cfg: PlantNodeConfig,
     rng: ChaCha8Rng,
     labels: Vec<String>,
+    wheels: WheelMap,
     start_ns: u64,
     pub counters: PlantCounters,
 }
@@ -278,6 +269,7 @@ pub struct HilPlant {
 impl HilPlant {
     pub fn new(cfg: PlantNodeConfig, start_ns: u64) -> Result<HilPlant> {
         cfg.validate()?;
+        let wheels = WheelMap::new("--wheel-names", &cfg.wheel_names)?;
         let rover = match &cfg.rover {
             Some(p) => RoverConfig::from_file(p)?,
             None => RoverConfig::builtin()?,
@@ -302,6 +294,7 @@ impl HilPlant {
             rng: ChaCha8Rng::seed_from_u64(cfg.seed),
             cfg,
             labels,
+            wheels,
             start_ns,
             counters: PlantCounters::default(),
         })
@@ -360,61 +353,21 @@ impl HilPlant {
         }
     }
 
-    /// Applies a `pwm_setpoint`: each modelled wheel gets the mean duty of its pair.
+    /// Applies a `pwm_setpoint` by the adapter's duty rule ([`WheelMap::duties`]): each
+    /// modelled wheel gets the mean duty of its pair; a bad setpoint is rejected whole.
     pub fn on_pwm(&mut self, msg: &PwmSetpoint) {
         let topic = self.cfg.topics.pwm_setpoint.clone();
-        match self.duties(msg) {
-            Ok(d) => match self.plant.set_duty(d) {
-                Ok(()) => self.counters.pwm_applied += 1,
-                Err(e) => {
-                    self.counters.pwm_rejected += 1;
-                    self.reject(format!("{topic}: rejected: {e}"));
-                }
-            },
+        let applied = self
+            .wheels
+            .duties(msg, self.plant.duty())
+            .and_then(|d| self.plant.set_duty(d).map_err(|e| e.to_string()));
+        match applied {
+            Ok(()) => self.counters.pwm_applied += 1,
             Err(e) => {
                 self.counters.pwm_rejected += 1;
                 self.reject(format!("{topic}: rejected: {e}"));
             }
         }
-    }
-
-    fn duties(&self, msg: &PwmSetpoint) -> std::result::Result<[f64; 3], String> {
-        check_lengths(
-            "PwmSetpoint",
-            msg.name.len(),
-            &[("duty_cycle", msg.duty_cycle.len())],
-        )
-        .map_err(|e| e.to_string())?;
-        let mut sum = [0.0; 3];
-        let mut n = [0u32; 3];
-        for (i, (name, d)) in msg.name.iter().zip(&msg.duty_cycle).enumerate() {
-            let d = Motor::check_duty(*d).map_err(|e| format!("duty_cycle[{i}]: {e}"))?;
-            let k = self
-                .cfg
-                .wheel_names
-                .iter()
-                .position(|w| w == name)
-                .and_then(|k| WHEEL_POSITION.get(k).copied())
-                .ok_or_else(|| {
-                    format!(
-                        "name[{i}] = '{name}' is not a plant wheel ({})",
-                        self.cfg.wheel_names.join(", ")
-                    )
-                })?;
-            if let (Some(s), Some(c)) = (sum.get_mut(k), n.get_mut(k)) {
-                *s += d;
-                *c += 1;
-            }
-        }
-        let mut out = self.plant.duty();
-        for k in 0..3 {
-            if let (Some(o), Some(s), Some(c)) = (out.get_mut(k), sum.get(k), n.get(k)) {
-                if *c > 0 {
-                    *o = s / f64::from(*c);
-                }
-            }
-        }
-        Ok(out)
     }
 
     /// Advances one plant step, applying the fault schedule (`fault_at_s`, `fault_for_s`).
@@ -439,28 +392,11 @@ impl HilPlant {
         Ok(())
     }
 
-    /// The six-wheel `wheel_state` (modelled side mirrored).
+    /// The `wheel_state` of the configured wheels (modelled side mirrored; the adapter's
+    /// builder, [`WheelMap::wheel_state`]).
     pub fn wheel_state(&self) -> WheelState {
-        let s = self.plant.state();
-        let status = match s.actuator {
-            ActuatorStatus::Idle => WheelState::IDLE,
-            ActuatorStatus::Moving => WheelState::MOVING,
-            ActuatorStatus::Fault => WheelState::FAULT,
-        };
-        let wheel = |k: usize| s.wheels.get(k);
-        let per = |f: &dyn Fn(usize) -> f64| -> Vec<f64> {
-            WHEEL_POSITION.iter().map(|&k| f(k)).collect()
-        };
-        WheelState {
-            header: Header::at(self.stamp_ns(), self.cfg.frame_id.clone()),
-            name: self.cfg.wheel_names.clone(),
-            radius_m: per(&|_| s.radius_m),
-            width_m: per(&|_| s.width_m),
-            angular_velocity_rad_s: per(&|k| wheel(k).map_or(0.0, |w| w.omega_rad_s)),
-            motor_current_a: per(&|k| wheel(k).map_or(0.0, |w| w.motor.current_a)),
-            duty_cycle: per(&|k| wheel(k).map_or(0.0, |w| w.duty_pct)),
-            actuator_status: vec![status; WHEEL_POSITION.len()],
-        }
+        self.wheels
+            .wheel_state(self.plant.state(), self.stamp_ns(), &self.cfg.frame_id)
     }
 
     /// Ground-truth `terrain_class` at the front wheel; with probability `label_noise` the

@@ -1,6 +1,6 @@
 //! The replay shell: reads a bag in log-time order, passes every ROS 2 channel through to the
 //! output bag as raw bytes (schema and QoS kept), feeds the terrain stream (and recorded
-//! wheel state) to [`crate::replay::Engine`] and writes what it simulates under a topic
+//! wheel state) to [`super::Engine`] and writes what it simulates under a topic
 //! prefix (default `/replay`: `/replay/wheel_state`, `/replay/wheel_reconfig`,
 //! `/replay/pwm_setpoint`, `/replay/plant_state`), so recorded and simulated topics stay
 //! apart. Memory: one message at a time; the output bag is written as the replay goes and
@@ -10,11 +10,11 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use super::{BagReader, BagWriter, ChannelInfo, QosProfile, TopicId, WriterOptions};
+use super::report::{ChannelReport, ReplayReport};
+use super::{Emit, Engine, Finished, Output, ReplayConfig};
+use crate::bag::{BagReader, BagWriter, ChannelInfo, QosProfile, TopicId, WriterOptions};
 use crate::error::{Error, Result};
 use crate::msgs::{PlantState, PwmSetpoint, RosMessage, TerrainClass, WheelReconfig, WheelState};
-use crate::replay::report::{ChannelReport, ReplayReport};
-use crate::replay::{Emit, Engine, Finished, Output, ReplayConfig};
 use crate::table::{CandidateSimulator, Table};
 
 /// Bag topics the replay reads (after `--remap`).
@@ -459,7 +459,7 @@ pub fn replay(
         Some(e) => e.finish(end, &mut sink)?,
         None => Finished {
             report: empty_report(),
-            plots: crate::replay::Plots::empty(),
+            plots: super::Plots::empty(),
         },
     };
     let r = &mut finished.report;
