@@ -126,11 +126,11 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let (ros, rest) = params::split_args(&args.ros_args)?;
     let args = &own_flags(args, &rest)?;
     let domain = std::env::var("ROS_DOMAIN_ID").ok();
-    let cfg = params::load(&args.params_file, &ros, domain.as_deref())?;
+    let mut cfg = params::load(&args.params_file, &ros, domain.as_deref())?;
     if args.check {
         // The table exactly as the node loads it: a missing file or a wrong fingerprint
         // fails here as it would there.
-        let table = cfg.load_table().with_context(|| {
+        let table = cfg.load_table_and_motor().with_context(|| {
             format!(
                 "loading the table (parameter table_file = {})",
                 cfg.table_origin()

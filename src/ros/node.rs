@@ -82,8 +82,9 @@ impl Latched {
 }
 
 /// Runs the node until SIGINT/SIGTERM.
-pub fn run(cfg: NodeConfig) -> anyhow::Result<()> {
-    let table = cfg.load_table().with_context(|| {
+pub fn run(mut cfg: NodeConfig) -> anyhow::Result<()> {
+    // The motor.* parameters left at their defaults take the table's rover's motor.
+    let table = cfg.load_table_and_motor().with_context(|| {
         format!(
             "loading the table (parameter table_file = {})",
             cfg.table_origin()

@@ -74,6 +74,8 @@ pub struct NodeConfig {
     pub ros: RosArgs,
     /// Ignored parameters, sections and options, to be said at start-up.
     pub warnings: Vec<String>,
+    /// Parameters a file or `-p` set (the others are at their defaults).
+    pub explicit: std::collections::BTreeSet<String>,
 }
 
 /// A parameter's ROS type.
@@ -482,6 +484,9 @@ pub enum Refusal {
     Invalid(String),
 }
 
+/// Where a parameter at its default comes from (as errors name it).
+const BUILT_IN_DEFAULT: &str = "built-in default";
+
 impl NodeConfig {
     /// Every parameter at its table default, root namespace, domain 0.
     pub fn defaults() -> Result<NodeConfig> {
@@ -509,11 +514,12 @@ impl NodeConfig {
             },
             ros: RosArgs::default(),
             warnings: Vec::new(),
+            explicit: Default::default(),
         };
         for p in PARAMETERS {
             let v: Value =
                 serde_yaml::from_str(p.default).map_err(|e| Error::yaml("defaults", &e))?;
-            cfg.set_checked(p.name, &v, "built-in default")?;
+            cfg.set_checked(p.name, &v, BUILT_IN_DEFAULT)?;
         }
         Ok(cfg)
     }
@@ -553,7 +559,12 @@ impl NodeConfig {
         let pv = ParamValue::from_yaml(v)
             .ok_or_else(|| err(format!("{} is not a ROS parameter value", shown())))?;
         match self.try_set(name, &pv) {
-            Ok(()) => Ok(()),
+            Ok(()) => {
+                if at != BUILT_IN_DEFAULT {
+                    self.explicit.insert(name.to_string());
+                }
+                Ok(())
+            }
             Err(Refusal::Undeclared) => Err(err("not declared".into())),
             Err(Refusal::Invalid(why)) => Err(err(why)),
         }
@@ -571,6 +582,37 @@ impl NodeConfig {
         } else {
             self.table_file.display().to_string()
         }
+    }
+
+    /// Loads the table the node runs on ([`NodeConfig::load_table`]) and gives the `motor.*`
+    /// parameters no file or `-p` set the motor of the table's rover (the table embeds its
+    /// rover, so a table built for another rover brings its motor).
+    pub fn load_table_and_motor(&mut self) -> Result<Table> {
+        let table = self.load_table()?;
+        let t = &table.rover.motor;
+        let set = |n: &str| self.explicit.contains(n);
+        let mut m = self.controller.motor.clone();
+        if !set("motor.voltage_v") {
+            m.voltage_v = t.voltage_v;
+        }
+        if !set("motor.stall_torque_nm") {
+            m.stall_torque_nm = t.stall_torque_nm;
+        }
+        if !set("motor.no_load_speed_rpm") {
+            m.no_load_speed_rpm = t.no_load_speed_rpm;
+        }
+        if !set("motor.stall_current_a") {
+            m.stall_current_a = t.stall_current_a;
+        }
+        if !set("motor.no_load_current_a") {
+            m.no_load_current_a = t.no_load_current_a;
+        }
+        if !set("motor.law") {
+            m.law = t.law;
+        }
+        self.controller.motor = m;
+        self.controller.validate()?;
+        Ok(table)
     }
 
     /// Loads the table the node runs on (file or built-in), checking the fingerprint.
