@@ -5,6 +5,8 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use serde_json::Value;
@@ -93,6 +95,78 @@ fn wait_for_line(log: &Path, needle: &str, timeout: Duration) {
     );
 }
 
+/// A `wheel_state` reader of the test's own on the domain (real DDS, as the node's and the
+/// recorder's): the header stamps it has seen.
+struct Observer {
+    seen: Arc<Mutex<Vec<u64>>>,
+    stop: Arc<AtomicBool>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Observer {
+    fn start(domain: u16) -> Observer {
+        use wheel_reconfig::ros::{dds, interface};
+        let seen = Arc::new(Mutex::new(Vec::new()));
+        let stop = Arc::new(AtomicBool::new(false));
+        let (s, st) = (seen.clone(), stop.clone());
+        let (ready_tx, ready_rx) = std::sync::mpsc::channel();
+        let thread = std::thread::spawn(move || {
+            let rt = dds::runtime().unwrap();
+            rt.block_on(async move {
+                let (_ctx, mut node) = dds::participant(domain, "/", "closed_loop_observer").unwrap();
+                let q = interface::WHEEL_STATE.qos.to_dds();
+                let topic = dds::topic::<WheelState>(&node, "/wheel_state", &q).unwrap();
+                let sub = node
+                    .create_subscription::<WheelState>(&topic, Some(q))
+                    .unwrap();
+                ready_tx.send(()).unwrap();
+                let mut poll = tokio::time::interval(Duration::from_millis(50));
+                while !st.load(Ordering::Relaxed) {
+                    tokio::select! {
+                        r = dds::next(&sub) => if let Ok((m, _)) = r {
+                            let t = m.header.stamp;
+                            s.lock().unwrap().push(t.sec as u64 * 1_000_000_000 + u64::from(t.nanosec));
+                        },
+                        _ = poll.tick() => {}
+                    }
+                }
+            });
+        });
+        ready_rx.recv().unwrap();
+        Observer {
+            seen,
+            stop,
+            thread: Some(thread),
+        }
+    }
+
+    /// Waits until a sample stamped `stamp_ns` has been seen.
+    fn wait_for_stamp(&self, stamp_ns: u64, timeout: Duration) {
+        let end = Instant::now() + timeout;
+        while Instant::now() < end {
+            if self.seen.lock().unwrap().contains(&stamp_ns) {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        let seen = self.seen.lock().unwrap();
+        panic!(
+            "the last wheel_state (stamp {stamp_ns} ns) not seen within {timeout:?}; {} seen, last {:?}",
+            seen.len(),
+            seen.last()
+        );
+    }
+}
+
+impl Drop for Observer {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
 /// Winner radius of a cell in the table file (soil, "flat" or slope in degrees).
 fn table_winner(table: &Path, soil: &str, slope_deg: Option<f64>) -> f64 {
     let doc: serde_yaml::Value =
@@ -161,6 +235,7 @@ fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
         "recording",
         Duration::from_secs(20),
     );
+    let observer = Observer::start(d);
     // 130 s of plant time at 10× real time; terrain at 1 Hz plant time = 10 Hz wall.
     let plant_json = dir.path().join("plant.json");
     let mut plant = spawn(
@@ -196,7 +271,15 @@ fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
         st.success(),
         "plant failed:\n{plant_log}\nnode:\n{node_log}"
     );
-    std::thread::sleep(Duration::from_millis(500));
+    // The plant's last wheel_state has gone out over DDS: a third reader on the domain (as
+    // the recorder and the node) has seen its stamp.
+    let report: Value = serde_json::from_str(&std::fs::read_to_string(&plant_json).unwrap())
+        .unwrap_or_else(|e| panic!("plant JSON: {e}\n{plant_log}"));
+    let last = report["counters"]["last_wheel_state_stamp_ns"]
+        .as_u64()
+        .unwrap();
+    assert!(last > 0, "{report}");
+    observer.wait_for_stamp(last, Duration::from_secs(20));
     signal(&node, "-INT");
     signal(&rec, "-INT");
     assert!(wait_exit(&mut node, Duration::from_secs(20)).success());
@@ -206,8 +289,6 @@ fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
         std::fs::read_to_string(dir.path().join("record.log")).unwrap()
     );
 
-    let report: Value = serde_json::from_str(&std::fs::read_to_string(&plant_json).unwrap())
-        .unwrap_or_else(|e| panic!("plant JSON: {e}\n{plant_log}"));
     let c = &report["counters"];
     // Flicker happened: wrong labels were published.
     assert!(c["wrong_labels"].as_u64().unwrap() >= 3, "{report}");

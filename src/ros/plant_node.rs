@@ -232,6 +232,8 @@ pub struct PlantCounters {
     pub pwm_rejected: u64,
     pub malformed: u64,
     pub wheel_state_published: u64,
+    /// Header stamp of the last `wheel_state` published, ns (0: none yet).
+    pub last_wheel_state_stamp_ns: u64,
     pub terrain_class_published: u64,
     pub wrong_labels: u64,
     pub publish_errors: u64,
@@ -589,7 +591,10 @@ async fn serve(cfg: PlantNodeConfig, mut hil: HilPlant) -> anyhow::Result<PlantR
                         next_state += state_every;
                         hil.counters.wheel_state_published += 1;
                         match crate::control::safe_wheel_state(&hil.wheel_state(), hil.plant().actuator().config()) {
-                            Ok(ws) => publish(&state_pub, ws, &mut hil.counters.publish_errors, &t.wheel_state),
+                            Ok(ws) => {
+                                hil.counters.last_wheel_state_stamp_ns = hil.stamp_ns();
+                                publish(&state_pub, ws, &mut hil.counters.publish_errors, &t.wheel_state)
+                            }
                             Err(why) => tracing::warn!("{}: not published: {why}", t.wheel_state),
                         }
                     }
