@@ -11,8 +11,10 @@
 //! [`KEEP_BEHIND_M`] and dropped beyond, so memory does not grow with the drive.
 
 use crate::error::Result;
+use crate::msgs::TerrainClass;
 use crate::physics::Soil;
 use crate::plant::Terrain;
+use crate::table::Table;
 
 /// Length of an obstacle bump, m (the plant's `bump:` default, thesis 4.5.2).
 pub const BUMP_LENGTH_M: f64 = 1.2;
@@ -142,4 +144,19 @@ impl Ground {
     pub fn terrain(&self) -> Result<Terrain> {
         Terrain::from_parts("replay ground", &self.vertices, self.segments.clone())
     }
+}
+
+/// The soil a terrain message puts on the ground: a built-in or table soil by label, else
+/// its estimated parameters ([`Soil::from_estimate`], the controller's rule), else `None`.
+pub fn ground_soil(msg: &TerrainClass, table: &Table) -> Option<Soil> {
+    if let Ok(s) = Soil::builtin(&msg.soil) {
+        return Some(s);
+    }
+    if let Some(s) = table.soil(&msg.soil) {
+        return Some(s.clone());
+    }
+    if msg.has_soil_parameters {
+        return Soil::from_estimate(&msg.soil, &msg.soil_parameters.estimate()).ok();
+    }
+    None
 }

@@ -11,10 +11,11 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use super::report::{ChannelReport, ReplayReport};
-use super::{Emit, Engine, Finished, Output, ReplayConfig};
-use crate::bag::{BagReader, BagWriter, ChannelInfo, QosProfile, TopicId, WriterOptions};
+use super::sink::Sink;
+use super::{Engine, Finished, ReplayConfig};
+use crate::bag::{BagReader, ChannelInfo};
 use crate::error::{Error, Result};
-use crate::msgs::{PlantState, PwmSetpoint, RosMessage, TerrainClass, WheelReconfig, WheelState};
+use crate::msgs::{PwmSetpoint, RosMessage, TerrainClass, WheelReconfig, WheelState};
 use crate::table::{CandidateSimulator, Table};
 
 /// Bag topics the replay reads (after `--remap`).
@@ -95,43 +96,6 @@ enum Role {
     Reconfig,
     Pwm,
     None,
-}
-
-/// The output bag: pass-through channels and the simulated topics.
-struct Sink {
-    writer: Option<BagWriter>,
-    pass: BTreeMap<String, TopicId>,
-    sim: Option<[TopicId; 4]>,
-    written: u64,
-}
-
-impl Sink {
-    fn raw(&mut self, topic: &str, t: u64, published: u64, data: &[u8]) -> Result<bool> {
-        match (self.writer.as_mut(), self.pass.get(topic)) {
-            (Some(w), Some(id)) => {
-                w.write_raw_published(*id, t, published, data)?;
-                self.written += 1;
-                Ok(true)
-            }
-            _ => Ok(false),
-        }
-    }
-}
-
-impl Emit for Sink {
-    fn emit(&mut self, t: u64, out: Output) -> Result<()> {
-        let (Some(w), Some(ids)) = (self.writer.as_mut(), self.sim) else {
-            return Ok(());
-        };
-        match out {
-            Output::WheelState(m) => w.write(ids[0], t, &m)?,
-            Output::WheelReconfig(m) => w.write(ids[1], t, &m)?,
-            Output::PwmSetpoint(m) => w.write(ids[2], t, &m)?,
-            Output::PlantState(m) => w.write(ids[3], t, m.as_ref())?,
-        }
-        self.written += 1;
-        Ok(())
-    }
 }
 
 /// The channel for `topic`, or else the only channel of type `T` not under `prefix`.
@@ -277,54 +241,7 @@ pub fn replay(
     config.use_recorded_wheel_state &= ws_recorded;
 
     // Output bag: pass-through channels first (sorted by topic), then the simulated ones.
-    let mut sink = Sink {
-        writer: None,
-        pass: BTreeMap::new(),
-        sim: None,
-        written: 0,
-    };
-    let sim_topics: [String; 4] = [
-        "wheel_state",
-        "wheel_reconfig",
-        "pwm_setpoint",
-        "plant_state",
-    ]
-    .map(|t| format!("{prefix}/{t}"));
-    if let Some(out) = &opts.out {
-        let mut w = BagWriter::create(out, WriterOptions::default())?;
-        for c in &channels {
-            if sim_topics.contains(&c.topic) {
-                return Err(Error::InvalidParameter {
-                    what: "--prefix".into(),
-                    value: f64::NAN,
-                    reason: format!(
-                        "the bag already has {}; choose another prefix for the simulated topics",
-                        c.topic
-                    ),
-                });
-            }
-            if c.problem.is_none() {
-                let id = w.add_topic_raw(
-                    &c.topic,
-                    &c.ros_type,
-                    &c.schema_text,
-                    &c.offered_qos_profiles,
-                )?;
-                sink.pass.insert(c.topic.clone(), id);
-            }
-        }
-        if terrain_found {
-            let reliable = [QosProfile::reliable(10)];
-            let latched = [QosProfile::latched(1)];
-            sink.sim = Some([
-                w.add_topic_for::<WheelState>(&sim_topics[0], &reliable)?,
-                w.add_topic_for::<WheelReconfig>(&sim_topics[1], &latched)?,
-                w.add_topic_for::<PwmSetpoint>(&sim_topics[2], &reliable)?,
-                w.add_topic_for::<PlantState>(&sim_topics[3], &reliable)?,
-            ]);
-        }
-        sink.writer = Some(w);
-    }
+    let mut sink = Sink::create(opts.out.as_deref(), &channels, &prefix, terrain_found)?;
     let mut reports: BTreeMap<String, ChannelReport> = channels
         .iter()
         .map(|c| {
@@ -480,9 +397,8 @@ pub fn replay(
     r.warnings = warnings;
     r.channels = reports.into_values().collect();
     r.messages_read = read;
-    if let Some(w) = sink.writer.take() {
-        r.messages_written = sink.written;
-        let path = w.finish()?;
+    if let Some((path, written)) = sink.finish()? {
+        r.messages_written = written;
         r.output_bag = Some(path.display().to_string());
     }
     Ok(finished)

@@ -1,0 +1,122 @@
+//! The replay's output bag: every readable channel of the input passed through as raw bytes
+//! (schema and QoS kept), then the simulated topics under the prefix (`/replay/wheel_state`,
+//! `/replay/wheel_reconfig`, `/replay/pwm_setpoint`, `/replay/plant_state`). This is the one
+//! place that gives an [`Output`] its topic: a new simulated output gets its topic in
+//! [`SIM_TOPICS`] and [`Sink::create`] and its write in [`Sink::emit`]. The bag appears only
+//! when complete ([`BagWriter::finish`]).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use super::output::{Emit, Output};
+use crate::bag::{BagWriter, ChannelInfo, QosProfile, TopicId, WriterOptions};
+use crate::error::{Error, Result};
+use crate::msgs::{PlantState, PwmSetpoint, WheelReconfig, WheelState};
+
+/// The simulated topics under the prefix, in [`Output`] order.
+pub(super) const SIM_TOPICS: [&str; 4] = [
+    "wheel_state",
+    "wheel_reconfig",
+    "pwm_setpoint",
+    "plant_state",
+];
+
+/// The output bag: pass-through channels and the simulated topics.
+pub(super) struct Sink {
+    writer: Option<BagWriter>,
+    pass: BTreeMap<String, TopicId>,
+    sim: Option<[TopicId; 4]>,
+    written: u64,
+}
+
+impl Sink {
+    /// The output bag at `out` (none: nothing is written) for the input's `channels`; the
+    /// simulated topics under `prefix` when something is simulated (`simulated`).
+    pub(super) fn create(
+        out: Option<&Path>,
+        channels: &[ChannelInfo],
+        prefix: &str,
+        simulated: bool,
+    ) -> Result<Sink> {
+        let mut sink = Sink {
+            writer: None,
+            pass: BTreeMap::new(),
+            sim: None,
+            written: 0,
+        };
+        let Some(out) = out else {
+            return Ok(sink);
+        };
+        let sim_topics = SIM_TOPICS.map(|t| format!("{prefix}/{t}"));
+        let mut w = BagWriter::create(out, WriterOptions::default())?;
+        for c in channels {
+            if sim_topics.contains(&c.topic) {
+                return Err(Error::InvalidParameter {
+                    what: "--prefix".into(),
+                    value: f64::NAN,
+                    reason: format!(
+                        "the bag already has {}; choose another prefix for the simulated topics",
+                        c.topic
+                    ),
+                });
+            }
+            if c.problem.is_none() {
+                let id = w.add_topic_raw(
+                    &c.topic,
+                    &c.ros_type,
+                    &c.schema_text,
+                    &c.offered_qos_profiles,
+                )?;
+                sink.pass.insert(c.topic.clone(), id);
+            }
+        }
+        if simulated {
+            let reliable = [QosProfile::reliable(10)];
+            let latched = [QosProfile::latched(1)];
+            sink.sim = Some([
+                w.add_topic_for::<WheelState>(&sim_topics[0], &reliable)?,
+                w.add_topic_for::<WheelReconfig>(&sim_topics[1], &latched)?,
+                w.add_topic_for::<PwmSetpoint>(&sim_topics[2], &reliable)?,
+                w.add_topic_for::<PlantState>(&sim_topics[3], &reliable)?,
+            ]);
+        }
+        sink.writer = Some(w);
+        Ok(sink)
+    }
+
+    /// Passes an input message through; whether it was written.
+    pub(super) fn raw(&mut self, topic: &str, t: u64, published: u64, data: &[u8]) -> Result<bool> {
+        match (self.writer.as_mut(), self.pass.get(topic)) {
+            (Some(w), Some(id)) => {
+                w.write_raw_published(*id, t, published, data)?;
+                self.written += 1;
+                Ok(true)
+            }
+            _ => Ok(false),
+        }
+    }
+
+    /// Completes the bag: its path and the messages written, if a bag was asked for.
+    pub(super) fn finish(self) -> Result<Option<(PathBuf, u64)>> {
+        match self.writer {
+            Some(w) => Ok(Some((w.finish()?, self.written))),
+            None => Ok(None),
+        }
+    }
+}
+
+impl Emit for Sink {
+    fn emit(&mut self, t: u64, out: Output) -> Result<()> {
+        let (Some(w), Some(ids)) = (self.writer.as_mut(), self.sim) else {
+            return Ok(());
+        };
+        match out {
+            Output::WheelState(m) => w.write(ids[0], t, &m)?,
+            Output::WheelReconfig(m) => w.write(ids[1], t, &m)?,
+            Output::PwmSetpoint(m) => w.write(ids[2], t, &m)?,
+            Output::PlantState(m) => w.write(ids[3], t, m.as_ref())?,
+        }
+        self.written += 1;
+        Ok(())
+    }
+}
