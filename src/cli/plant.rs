@@ -58,7 +58,8 @@ pub struct Args {
     /// Status line period, wall seconds.
     #[arg(long = "status-period", default_value_t = 5.0)]
     pub status_period: f64,
-    /// Six wheel names (front, middle, rear; left then right), comma-separated.
+    /// Wheel names, comma-separated; each says its position (contains one of front, middle,
+    /// rear; default front_left, middle_left, rear_left, front_right, middle_right, rear_right).
     #[arg(long = "wheel-names", value_delimiter = ',')]
     pub wheel_names: Option<Vec<String>>,
     /// pwm_setpoint subscription QoS: reliable or sensor_data (match the node's
