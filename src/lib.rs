@@ -20,5 +20,6 @@ pub mod control;
 pub mod plot;
 pub mod replay;
 pub mod ros;
+pub mod shard;
 pub mod table;
 pub mod viz;

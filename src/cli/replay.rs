@@ -1,5 +1,5 @@
 //! `wheel-reconfig replay BAG`: regression-test the controller against recorded bags with
-//! the full plant model (see `crate::bag::replay` for what is read and written).
+//! the full plant model (see `crate::replay::run` for what is read and written).
 //!
 //! BAG is one bag (a `.mcap` file, or a rosbag2 directory with `metadata.yaml` or split
 //! `.mcap` files) or a folder of bags (every sub-directory that is a bag, and every `.mcap`
@@ -13,12 +13,12 @@ use anyhow::Context;
 use serde::Serialize;
 
 use super::output::{print_json, print_table};
-use crate::bag::replay::{replay, ReplayOptions, Topics};
 use crate::plant::RoverConfig;
 use crate::plot::{line_chart, panels, Panel, Series};
 use crate::replay::compare::Tolerances;
 use crate::replay::gate::{bag_name, Baseline, GateFailed, GateReport, Verdict};
 use crate::replay::report::ReplayReport;
+use crate::replay::run::{replay, ReplayOptions, Topics};
 use crate::replay::{Plots, ReplayConfig};
 use crate::table::Table;
 
@@ -106,6 +106,10 @@ pub struct Args {
     /// Bags replayed at once for a folder (default: all cores); results do not depend on it.
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
     pub jobs: Option<u16>,
+    /// Replay only shard K of N of a folder's bags (sorted; bag i belongs to shard
+    /// i mod N + 1): their outputs and the summary of that slice.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<crate::shard::Shard>,
 }
 
 /// The folder summary.
@@ -131,7 +135,7 @@ struct GateArgs {
 pub fn run(a: &Args) -> anyhow::Result<()> {
     check_paths(a)?;
     if let Some(g) = a.max_gap {
-        crate::error::in_range("--max-gap", g, 0.001, crate::bag::replay::MAX_WINDOW_S)?;
+        crate::error::in_range("--max-gap", g, 0.001, crate::replay::run::MAX_WINDOW_S)?;
     }
     super::safe_out::install_cleanup();
     let table = Arc::new(match &a.table {
@@ -194,7 +198,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
         a.tolerance.is_none() || gate.baseline.is_some(),
         "--tolerance needs --baseline (the run to compare with)"
     );
-    match bags_in_folder(&a.bag)? {
+    match crate::shard::folder_shard(a.shard, &a.bag, bags_in_folder(&a.bag)?)? {
         None => single(a, &table, &opts, &gate),
         Some(bags) => folder(a, &bags, &table, opts, &gate),
     }
