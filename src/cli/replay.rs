@@ -21,6 +21,7 @@ use crate::replay::report::ReplayReport;
 use crate::replay::run::{replay, ReplayOptions, Topics};
 use crate::replay::{Plots, ReplayConfig};
 use crate::table::Table;
+use crate::viz::html::{self, InlinePlot};
 
 /// Arguments of `replay`.
 #[derive(Debug, clap::Args)]
@@ -103,6 +104,10 @@ pub struct Args {
     /// JUnit XML file: one test case per bag, its failure text the diff.
     #[arg(long)]
     pub junit: Option<PathBuf>,
+    /// Self-contained HTML page: summary, reconfigurations, the diff against `--baseline`
+    /// and the plots inline (a folder: one page, an index and a section per bag).
+    #[arg(long)]
+    pub html: Option<PathBuf>,
     /// Bags replayed at once for a folder (default: all cores); results do not depend on it.
     #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
     pub jobs: Option<u16>,
@@ -210,14 +215,21 @@ fn single(
     opts: &ReplayOptions,
     gate: &GateArgs,
 ) -> anyhow::Result<()> {
-    let result = one(&a.bag, table, opts, a.report.as_deref(), a.plot.as_deref());
+    let result = one(
+        &a.bag,
+        table,
+        opts,
+        a.report.as_deref(),
+        a.plot.as_deref(),
+        a.html.is_some(),
+    );
     let name = bag_name(&a.bag.display().to_string());
     let value = match &result {
-        Ok(r) => Ok(serde_json::to_value(r)?),
+        Ok((r, _)) => Ok(serde_json::to_value(r)?),
         Err(e) => Err(format!("{e:#}")),
     };
     let verdicts = judge(&[(name, value.clone())], gate, true, wants_gate(a));
-    let report = match result {
+    let (report, plots) = match result {
         Ok(r) => r,
         Err(e) => {
             // The JUnit file still shows the failed replay.
@@ -227,6 +239,18 @@ fn single(
             return Err(e);
         }
     };
+    if let Some(p) = &a.html {
+        let verdict = verdicts
+            .as_ref()
+            .filter(|_| a.baseline.is_some())
+            .and_then(|g| g.verdicts.first());
+        let page = html::run_page(&html::Run {
+            report: &report,
+            verdict,
+            plots: &plots,
+        });
+        crate::fsio::write_output(p, page.as_bytes())?;
+    }
     if a.json {
         match &verdicts {
             Some(g) => {
@@ -366,6 +390,7 @@ fn check_paths(a: &Args) -> anyhow::Result<()> {
     outputs.extend(a.report.as_deref().map(|p| ("--report", p)));
     outputs.extend(a.plot.as_deref().map(|p| ("--plot", p)));
     outputs.extend(a.junit.as_deref().map(|p| ("--junit", p)));
+    outputs.extend(a.html.as_deref().map(|p| ("--html", p)));
     crate::fsio::check_outputs(&inputs, &outputs)?;
     if md.is_dir() {
         // An output inside the bag folder would become part of the bag.
@@ -384,13 +409,15 @@ fn check_paths(a: &Args) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// One bag replayed: its report, and its plots inline when `html` (for `--html`).
 fn one(
     bag: &Path,
     table: &Arc<Table>,
     opts: &ReplayOptions,
     report_path: Option<&Path>,
     plot_dir: Option<&Path>,
-) -> anyhow::Result<ReplayReport> {
+    html: bool,
+) -> anyhow::Result<(ReplayReport, Vec<InlinePlot>)> {
     let sim = super::table::simulator_by_name(&table.model)?;
     let finished = replay(bag, table.clone(), sim, opts)
         .with_context(|| format!("replay of {}", bag.display()))?;
@@ -402,7 +429,34 @@ fn one(
     if let Some(dir) = plot_dir {
         write_plots(dir, &finished.plots)?;
     }
-    Ok(finished.report)
+    let inline = if html {
+        inline_plots(&finished.plots)?
+    } else {
+        Vec::new()
+    };
+    Ok((finished.report, inline))
+}
+
+/// The plots `--plot` writes, as SVG text for the HTML page.
+fn inline_plots(p: &Plots) -> anyhow::Result<Vec<InlinePlot>> {
+    let dir = tempfile::tempdir().context("cannot create a temporary folder for the plots")?;
+    write_plots(dir.path(), p)?;
+    [
+        ("Ground profile and wheel centres", "terrain.svg"),
+        ("Slip", "slip.svg"),
+        ("Wheel radius and width", "wheel_size.svg"),
+        ("Drive power", "power.svg"),
+    ]
+    .into_iter()
+    .map(|(title, file)| {
+        let path = dir.path().join(file);
+        Ok(InlinePlot {
+            title: title.into(),
+            svg: std::fs::read_to_string(&path)
+                .with_context(|| format!("cannot read {}", path.display()))?,
+        })
+    })
+    .collect()
 }
 
 fn folder(
@@ -440,7 +494,7 @@ fn folder(
         .num_threads(jobs)
         .build()
         .context("cannot start the replay threads")?;
-    let results: Vec<Result<ReplayReport, String>> = pool.install(|| {
+    let results: Vec<Result<(ReplayReport, Vec<InlinePlot>), String>> = pool.install(|| {
         use rayon::prelude::*;
         bags.par_iter()
             .zip(names.par_iter())
@@ -449,8 +503,15 @@ fn folder(
                 o.out = a.out.as_ref().map(|d| d.join(format!("{name}.mcap")));
                 let report = a.report.as_ref().map(|d| d.join(format!("{name}.json")));
                 let plot = a.plot.as_ref().map(|d| d.join(name));
-                one(bag, table, &o, report.as_deref(), plot.as_deref())
-                    .map_err(|e| format!("{e:#}"))
+                one(
+                    bag,
+                    table,
+                    &o,
+                    report.as_deref(),
+                    plot.as_deref(),
+                    a.html.is_some(),
+                )
+                .map_err(|e| format!("{e:#}"))
             })
             .collect()
     });
@@ -465,9 +526,11 @@ fn folder(
     };
     let mut rows = Vec::new();
     let mut judged = Vec::new();
+    let mut pages: Vec<(String, ReplayReport, Vec<InlinePlot>)> = Vec::new();
+    let mut failed_runs = Vec::new();
     for ((bag, name), result) in bags.iter().zip(&names).zip(results) {
         match result {
-            Ok(r) => {
+            Ok((r, plots)) => {
                 summary.total_energy_j += r.energy_j;
                 summary.total_reconfigurations += r.reconfiguration_count;
                 summary.total_stuck_events += r.stuck_events.len();
@@ -487,6 +550,9 @@ fn folder(
                 let v = serde_json::to_value(&r)?;
                 judged.push((name.clone(), Ok(v.clone())));
                 summary.reports.push(v);
+                if a.html.is_some() {
+                    pages.push((name.clone(), r, plots));
+                }
             }
             Err(e) => {
                 summary.failed += 1;
@@ -501,11 +567,26 @@ fn folder(
                 summary
                     .reports
                     .push(serde_json::json!({"bag": bag.display().to_string(), "error": e}));
+                failed_runs.push((name.clone(), e.clone()));
                 judged.push((name.clone(), Err(e)));
             }
         }
     }
     summary.gate = judge(&judged, gate, false, wants_gate(a));
+    if let Some(p) = &a.html {
+        let gated = summary.gate.as_ref().filter(|_| a.baseline.is_some());
+        let runs: Vec<html::Run<'_>> = pages
+            .iter()
+            .map(|(name, r, plots)| html::Run {
+                report: r,
+                verdict: gated.and_then(|g| g.verdicts.iter().find(|v| &v.bag == name)),
+                plots,
+            })
+            .collect();
+        let title = format!("wheel-reconfig replay of {}", a.bag.display());
+        let page = html::index_page(&title, &runs, &failed_runs, gated);
+        crate::fsio::write_output(p, page.as_bytes())?;
+    }
     if a.json {
         print_json(&summary)?;
     } else {

@@ -241,7 +241,13 @@ pub fn replay(
     config.use_recorded_wheel_state &= ws_recorded;
 
     // Output bag: pass-through channels first (sorted by topic), then the simulated ones.
-    let mut sink = Sink::create(opts.out.as_deref(), &channels, &prefix, terrain_found)?;
+    let mut sink = Sink::create(
+        opts.out.as_deref(),
+        &channels,
+        &prefix,
+        terrain_found,
+        Some(opts.config.rover.geometry.links()),
+    )?;
     let mut reports: BTreeMap<String, ChannelReport> = channels
         .iter()
         .map(|c| {

@@ -1,6 +1,8 @@
 //! The replay's output bag: every readable channel of the input passed through as raw bytes
 //! (schema and QoS kept), then the simulated topics under the prefix (`/replay/wheel_state`,
-//! `/replay/wheel_reconfig`, `/replay/pwm_setpoint`, `/replay/plant_state`). This is the one
+//! `/replay/wheel_reconfig`, `/replay/pwm_setpoint`, `/replay/plant_state`) and the pictures
+//! drawn from each plant state (`/replay/markers` and `/tf`, [`crate::viz::scene`]; `/tf`
+//! goes under the prefix too when the input bag has one). This is the one
 //! place that gives an [`Output`] its topic: a new simulated output gets its topic in
 //! [`SIM_TOPICS`] and [`Sink::create`] and its write in [`Sink::emit`]. The bag appears only
 //! when complete ([`BagWriter::finish`]).
@@ -11,7 +13,10 @@ use std::path::{Path, PathBuf};
 use super::output::{Emit, Output};
 use crate::bag::{BagWriter, ChannelInfo, QosProfile, TopicId, WriterOptions};
 use crate::error::{Error, Result};
+use crate::msgs::visualization::{MarkerArray, TFMessage};
 use crate::msgs::{PlantState, PwmSetpoint, WheelReconfig, WheelState};
+use crate::plant::geometry::Links;
+use crate::viz::scene::{Scene, SceneConfig};
 
 /// The simulated topics under the prefix, in [`Output`] order.
 pub(super) const SIM_TOPICS: [&str; 4] = [
@@ -26,22 +31,27 @@ pub(super) struct Sink {
     writer: Option<BagWriter>,
     pass: BTreeMap<String, TopicId>,
     sim: Option<[TopicId; 4]>,
+    /// `markers` and `tf`, with the scene that draws them.
+    viz: Option<([TopicId; 2], Scene)>,
     written: u64,
 }
 
 impl Sink {
     /// The output bag at `out` (none: nothing is written) for the input's `channels`; the
-    /// simulated topics under `prefix` when something is simulated (`simulated`).
+    /// simulated topics under `prefix` when something is simulated (`simulated`); `links`
+    /// of the replayed rover draw its rocker.
     pub(super) fn create(
         out: Option<&Path>,
         channels: &[ChannelInfo],
         prefix: &str,
         simulated: bool,
+        links: Option<Links>,
     ) -> Result<Sink> {
         let mut sink = Sink {
             writer: None,
             pass: BTreeMap::new(),
             sim: None,
+            viz: None,
             written: 0,
         };
         let Some(out) = out else {
@@ -79,6 +89,32 @@ impl Sink {
                 w.add_topic_for::<PwmSetpoint>(&sim_topics[2], &reliable)?,
                 w.add_topic_for::<PlantState>(&sim_topics[3], &reliable)?,
             ]);
+            let markers = format!("{prefix}/markers");
+            let tf = if channels.iter().any(|c| c.topic == "/tf") {
+                format!("{prefix}/tf")
+            } else {
+                "/tf".to_string()
+            };
+            if let Some(c) = channels
+                .iter()
+                .find(|c| c.topic == markers || c.topic == tf)
+            {
+                return Err(Error::InvalidParameter {
+                    what: "--prefix".into(),
+                    value: f64::NAN,
+                    reason: format!(
+                        "the bag already has {}; choose another prefix for the simulated topics",
+                        c.topic
+                    ),
+                });
+            }
+            sink.viz = Some((
+                [
+                    w.add_topic_for::<MarkerArray>(&markers, &reliable)?,
+                    w.add_topic_for::<TFMessage>(&tf, &reliable)?,
+                ],
+                Scene::new(links, SceneConfig::default()),
+            ));
         }
         sink.writer = Some(w);
         Ok(sink)
@@ -114,7 +150,15 @@ impl Emit for Sink {
             Output::WheelState(m) => w.write(ids[0], t, &m)?,
             Output::WheelReconfig(m) => w.write(ids[1], t, &m)?,
             Output::PwmSetpoint(m) => w.write(ids[2], t, &m)?,
-            Output::PlantState(m) => w.write(ids[3], t, m.as_ref())?,
+            Output::PlantState(m) => {
+                w.write(ids[3], t, m.as_ref())?;
+                if let Some((v, scene)) = self.viz.as_mut() {
+                    let (markers, tf) = scene.frame(&m, t);
+                    w.write(v[0], t, &markers)?;
+                    w.write(v[1], t, &tf)?;
+                    self.written += 2;
+                }
+            }
         }
         self.written += 1;
         Ok(())

@@ -277,8 +277,14 @@ pub fn run_page(run: &Run<'_>) -> String {
 }
 
 /// The page of a folder of bags: one index row per bag (linking to its section below), the
-/// gate's overall result when there is one, then each bag's section.
-pub fn index_page(title: &str, runs: &[Run<'_>], gate: Option<&GateReport>) -> String {
+/// bags whose replay failed (name, error), the gate's overall result when there is one, then
+/// each bag's section.
+pub fn index_page(
+    title: &str,
+    runs: &[Run<'_>],
+    failed: &[(String, String)],
+    gate: Option<&GateReport>,
+) -> String {
     let mut body = String::new();
     let _ = writeln!(body, "<h1>{}</h1>", escape(title));
     if let Some(g) = gate {
@@ -329,6 +335,18 @@ pub fn index_page(title: &str, runs: &[Run<'_>], gate: Option<&GateReport>) -> S
         &rows,
         &fails,
     );
+    if !failed.is_empty() {
+        body.push_str("<h2>Failed replays</h2>\n<ul>\n");
+        for (bag, e) in failed {
+            let _ = writeln!(
+                body,
+                "<li class=\"fail\"><b>{}</b>: {}</li>",
+                escape(bag),
+                escape(e)
+            );
+        }
+        body.push_str("</ul>\n");
+    }
     for (i, r) in runs.iter().enumerate() {
         section(&mut body, r, &format!("run-{i}"), 2);
     }
