@@ -2,12 +2,14 @@
 
 pub mod bekker;
 pub mod contact;
+pub mod contact_table;
 pub mod elastic;
 pub mod motor;
 pub mod quadrature;
 pub mod soil;
 
 pub use contact::{ContactAngles, Equilibrium, Wheel, WheelForces};
+pub use contact_table::{ContactModel, ContactTable};
 pub use elastic::WheelModel;
 pub use motor::{Motor, MotorLaw};
 pub use soil::{Soil, SoilEstimate};

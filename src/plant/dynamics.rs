@@ -12,6 +12,7 @@
 //! four; the appendix code's sign and inertia slips are not carried over.
 
 use std::ops::AddAssign;
+use std::sync::Arc;
 
 use nalgebra::{Rotation2, SMatrix, SVector, Vector2};
 use serde::Serialize;
@@ -20,7 +21,8 @@ use super::geometry::MassModel;
 use super::terrain::Terrain;
 use crate::error::{Error, Result};
 use crate::physics::contact::{self, ContactAngles, Wheel, WheelForces};
-use crate::physics::{Motor, MotorLaw};
+use crate::physics::contact_table::{ContactModel, ContactTable, TableKey};
+use crate::physics::{Motor, MotorLaw, Soil};
 
 /// Rocker+chassis and bogie indices.
 pub const ROCKER_CHASSIS: usize = 0;
@@ -198,6 +200,53 @@ impl SlipJacobian {
     }
 }
 
+/// The contact tables a plant uses (tabulated model): one per soil for the current wheel.
+/// A table is consulted only while the wheel keeps its shape from one step to the next;
+/// while it reshapes, every step takes the quadrature (a table per passing radius would cost
+/// more than it saves).
+#[derive(Debug, Clone, Default)]
+pub struct TableSet {
+    last_wheel: Option<Wheel>,
+    stable: bool,
+    tables: Vec<Arc<ContactTable>>,
+}
+
+impl TableSet {
+    /// Called once per step with the step's wheel.
+    fn begin_step(&mut self, wheel: &Wheel) {
+        self.stable = self.last_wheel == Some(*wheel);
+        if !self.stable {
+            self.tables.clear();
+        }
+        self.last_wheel = Some(*wheel);
+    }
+
+    /// The table of `soil` for `wheel`, if the wheel held its shape since the last step.
+    fn get(&mut self, soil: &Soil, wheel: &Wheel) -> Option<&ContactTable> {
+        if !self.stable {
+            return None;
+        }
+        let key = TableKey::new(soil, wheel);
+        let at = match self.tables.iter().position(|t| t.key() == key) {
+            Some(i) => i,
+            None => {
+                self.tables.push(ContactTable::shared(soil, wheel));
+                self.tables.len() - 1
+            }
+        };
+        self.tables.get(at).map(|t| t.as_ref())
+    }
+}
+
+/// Contact-model state a plant carries between steps.
+#[derive(Debug, Clone, Default)]
+pub struct ContactCache {
+    /// Each wheel's lagged slip derivative (quadrature).
+    pub jacobians: [SlipJacobian; 3],
+    /// Tables in use (tabulated model).
+    pub tables: TableSet,
+}
+
 /// Constant model data.
 #[derive(Debug, Clone)]
 pub struct Dynamics {
@@ -213,6 +262,8 @@ pub struct Dynamics {
     pub joints: JointLimits,
     /// Settling before t = 0: rest regime only (no rolling shear).
     pub settling: bool,
+    /// Rolling-contact model: quadrature or table.
+    pub contact_model: ContactModel,
 }
 
 /// Kinematic snapshot: world positions and velocities of the points that matter.
@@ -322,6 +373,7 @@ impl Dynamics {
             motor,
             joints,
             settling: false,
+            contact_model: ContactModel::Exact,
         }
     }
 
@@ -379,6 +431,7 @@ impl Dynamics {
         shear_m: f64,
         dt: f64,
         cache: &mut SlipJacobian,
+        tables: Option<&mut TableSet>,
     ) -> Result<(WheelContact, ContactJac)> {
         let r = wheel.radius_m;
         let g = terrain.closest(centre, r * 1.05);
@@ -445,7 +498,28 @@ impl Dynamics {
         } else {
             0.0
         };
-        let (roll, droll_ds) = if mu > 0.0 {
+        let table = match (self.contact_model, tables) {
+            (ContactModel::Tabulated, Some(t)) if mu > 0.0 => t.get(soil, wheel),
+            _ => None,
+        };
+        let (roll, droll_ds) = if let Some(table) = table {
+            // The table's own slip derivative, lagged as the quadrature's is: the two models
+            // then take the same implicit step and differ only in their forces.
+            let f = table.forces(entry, slip);
+            if cache.stale(slip, entry, wheel.radius_m) {
+                *cache = SlipJacobian {
+                    slip,
+                    entry,
+                    radius: wheel.radius_m,
+                    d: f.d_ds,
+                    age: 0,
+                    valid: true,
+                };
+            } else {
+                cache.age += 1;
+            }
+            (f.forces, cache.d)
+        } else if mu > 0.0 {
             let a = ContactAngles::from_entry(soil, entry, slip);
             let f0 = contact::rigid_forces(soil, wheel, a, slip);
             if cache.stale(slip, entry, wheel.radius_m) {
@@ -586,6 +660,7 @@ impl Dynamics {
                     s.shear_m[i],
                     dt,
                     &mut scratch,
+                    None,
                 )?
                 .0;
         }
@@ -599,7 +674,8 @@ impl Dynamics {
 
     /// One linearly implicit step of length `dt` at duties `duty` (percent). Returns the
     /// contacts evaluated at the start of the step. `cache` keeps each wheel's slip
-    /// derivative between steps (it only shapes the implicit matrix, not the forces).
+    /// derivative between steps (it only shapes the implicit matrix, not the forces) and the
+    /// contact tables in use.
     pub fn step(
         &self,
         terrain: &Terrain,
@@ -607,9 +683,11 @@ impl Dynamics {
         duty: [f64; 3],
         s: &mut DynState,
         dt: f64,
-        cache: &mut [SlipJacobian; 3],
+        cache: &mut ContactCache,
     ) -> Result<[WheelContact; 3]> {
         let k = self.kinematics(s);
+        let ContactCache { jacobians, tables } = cache;
+        tables.begin_step(wheel);
         let mut contacts = [WheelContact::NONE; 3];
         let mut jacs = [ContactJac::default(); 3];
         for i in 0..3 {
@@ -621,7 +699,8 @@ impl Dynamics {
                 s.omega[i],
                 s.shear_m[i],
                 dt,
-                &mut cache[i],
+                &mut jacobians[i],
+                Some(tables),
             )?;
             contacts[i] = c;
             jacs[i] = cj;

@@ -6,12 +6,13 @@ use serde::Serialize;
 
 use super::actuator::{Actuator, ActuatorStatus};
 use super::config::RoverConfig;
-use super::dynamics::{DynState, Dynamics, SlipJacobian, WheelContact};
+use super::dynamics::{ContactCache, DynState, Dynamics, WheelContact};
 use super::geometry::{self, MassModel, StaticLoads};
 use super::metrics::StuckDetector;
 use super::terrain::Terrain;
 use crate::error::{in_range, positive, Error, Result};
 use crate::physics::contact::{self, ContactAngles, Wheel};
+use crate::physics::contact_table::ContactModel;
 use crate::physics::motor::MotorOutput;
 use crate::physics::Motor;
 
@@ -152,7 +153,7 @@ pub struct Plant {
     out: PlantState,
     acc: Accum,
     static_loads: StaticLoads,
-    jacobians: [SlipJacobian; 3],
+    jacobians: ContactCache,
 }
 
 fn v2(p: Vector2<f64>) -> [f64; 2] {
@@ -163,6 +164,18 @@ impl Plant {
     /// Builds the plant in static equilibrium (static loads 4.52–4.57, static sinkage 4.5),
     /// validating every input before anything runs.
     pub fn new(config: RoverConfig, terrain: Terrain, setup: Setup) -> Result<Plant> {
+        Plant::with_contact(config, terrain, setup, ContactModel::Exact)
+    }
+
+    /// As [`Plant::new`], with the rolling contact evaluated by `contact` (the quadrature of
+    /// 4.12–4.14, or its table; docs/contact_model.md). The initial equilibrium and the
+    /// static patch always take the quadrature.
+    pub fn with_contact(
+        config: RoverConfig,
+        terrain: Terrain,
+        setup: Setup,
+        contact: ContactModel,
+    ) -> Result<Plant> {
         config.validate()?;
         let actuator = Actuator::new(config.actuator.clone(), setup.radius_m)?;
         let width_override = match setup.width_m {
@@ -188,6 +201,8 @@ impl Plant {
             config.motor.clone(),
             config.joints.clone(),
         );
+        let mut dynamics = dynamics;
+        dynamics.contact_model = contact;
         let wheel = Wheel::new(setup.radius_m, width_override.unwrap_or(actuator.width_m()))?;
         let (state, loads) =
             static_pose(&dynamics, &mass_model, &terrain, &wheel).map_err(|e| {
@@ -212,7 +227,7 @@ impl Plant {
             out: empty_state(),
             acc: Accum::default(),
             static_loads: loads,
-            jacobians: [SlipJacobian::default(); 3],
+            jacobians: ContactCache::default(),
         };
         plant.check_step()?;
         plant.settle()?;
@@ -290,7 +305,7 @@ impl Plant {
         settled?;
         self.state.qd = [0.0; 4];
         self.state.omega = [0.0; 3];
-        self.jacobians = [SlipJacobian::default(); 3];
+        self.jacobians = ContactCache::default();
         self.x0 = self.state.q[0];
         Ok(())
     }
@@ -461,6 +476,11 @@ impl Plant {
     /// Static loads of the initial equilibrium, N.
     pub fn static_loads(&self) -> StaticLoads {
         self.static_loads
+    }
+
+    /// The rolling-contact model in use.
+    pub fn contact_model(&self) -> ContactModel {
+        self.dynamics.contact_model
     }
 
     pub fn dt_s(&self) -> f64 {

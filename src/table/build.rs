@@ -38,6 +38,10 @@ pub trait CandidateSimulator: Sync {
     fn rover(&self) -> Option<&RoverConfig> {
         None
     }
+    /// The variant on-demand decisions run (faster model options), if it has one.
+    fn for_on_demand(&self) -> Option<Box<dyn CandidateSimulator>> {
+        None
+    }
 }
 
 /// The candidates of a grid on the simulator's coupling curve.

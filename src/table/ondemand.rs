@@ -3,6 +3,8 @@
 
 use std::collections::{HashMap, VecDeque};
 
+use rayon::prelude::*;
+
 use super::build::CandidateSimulator;
 use super::grid::{Candidate, Grid, TerrainKind};
 use super::lookup::Cell;
@@ -100,8 +102,29 @@ impl OnDemand {
     }
 
     /// Simulates every candidate on `soil`/`terrain` with the grid's run and weights and
-    /// scores them (one thread; `cancel` is polled by the simulator). Pure: no cache access.
+    /// scores them, the candidates in parallel on all cores (rayon), with the simulator's
+    /// on-demand variant when it has one (the plant: tabulated contact, runs that end once
+    /// settled). `cancel` is polled by the simulator. Pure: no cache access.
     pub fn decide(
+        sim: &dyn CandidateSimulator,
+        grid: &Grid,
+        candidates: &[Candidate],
+        soil: &Soil,
+        terrain: TerrainKind,
+        cancel: &(dyn Fn() -> bool + Sync),
+    ) -> Result<Cell> {
+        let fast = sim.for_on_demand();
+        let sim = fast.as_deref().unwrap_or(sim);
+        let metrics: Vec<Metrics> = candidates
+            .par_iter()
+            .map(|c| sim.simulate(soil, terrain, *c, &grid.run, cancel))
+            .collect::<Result<_>>()?;
+        Cell::new(&soil.name, terrain, metrics, grid, candidates)
+    }
+
+    /// As [`OnDemand::decide`] with exactly the simulator given (no on-demand variant), one
+    /// candidate after the other: the reference the faster path is tested against.
+    pub fn decide_with(
         sim: &dyn CandidateSimulator,
         grid: &Grid,
         candidates: &[Candidate],

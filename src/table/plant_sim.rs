@@ -1,22 +1,41 @@
 //! The full rocker-bogie plant as the table's candidate simulator: each candidate drives the
 //! terrain of a cell from the thesis's start (rolling at the duty's steady speed, Figs
 //! 4.19–4.23) for the grid's run, and its run metrics become the cell's metrics.
+//!
+//! For on-demand decisions ([`PlantSimulator::for_on_demand`]) a run may end early: once
+//! every wheel is on ground that stays the same for the rest of the run and the per-step
+//! outputs have settled, the remaining steps would repeat the last window, so the run's
+//! means are completed with that window's means instead of being simulated.
 
 use super::build::CandidateSimulator;
 use super::grid::{Candidate, RunSpec, TerrainKind};
 use super::score::Metrics;
 use crate::error::{Error, Result};
-use crate::physics::Soil;
-use crate::plant::{Drive, Plant, RoverConfig, Setup, Start, Terrain};
+use crate::physics::{ContactModel, Soil};
+use crate::plant::{Drive, Plant, PlantState, RoverConfig, Setup, Start, Terrain, STUCK_SLIP};
 
 /// Steps between polls of the cancel flag.
 const CANCEL_POLL_STEPS: u64 = 64;
+
+/// Length of the windows the early stop compares, s.
+const SETTLE_WINDOW_S: f64 = 0.5;
+/// Largest relative change of every window mean between two consecutive windows for the
+/// outputs to count as settled.
+const SETTLE_TOL: f64 = 2e-3;
+/// Absolute floor of that comparison (slip, W, Pa near zero).
+const SETTLE_FLOOR: [f64; 3] = [2e-4, 0.02, 2.0];
+/// Sampling of the ground ahead when checking that it stays the same, m.
+const GROUND_SAMPLE_M: f64 = 0.01;
 
 /// Candidate simulator over [`Plant`].
 #[derive(Debug, Clone)]
 pub struct PlantSimulator {
     pub rover: RoverConfig,
     pub start: Start,
+    /// Rolling-contact model of the runs.
+    pub contact: ContactModel,
+    /// End a run once its outputs have settled on ground that no longer changes.
+    pub early_stop: bool,
 }
 
 impl PlantSimulator {
@@ -30,6 +49,18 @@ impl PlantSimulator {
         PlantSimulator {
             rover,
             start: Start::Moving,
+            contact: ContactModel::Exact,
+            early_stop: false,
+        }
+    }
+
+    /// The same rover as on-demand decisions run it: tabulated contact and runs that end
+    /// when their metrics have settled (docs/contact_model.md).
+    pub fn for_on_demand(&self) -> PlantSimulator {
+        PlantSimulator {
+            contact: ContactModel::Tabulated,
+            early_stop: true,
+            ..self.clone()
         }
     }
 
@@ -56,8 +87,10 @@ impl CandidateSimulator for PlantSimulator {
             start: self.start,
             drive: Drive::Duty(run.duty_pct),
         };
-        let mut plant = Plant::new(self.rover.clone(), ground, setup)?;
+        let mut plant = Plant::with_contact(self.rover.clone(), ground, setup, self.contact)?;
         let steps = (run.duration_s / run.dt_s).round().max(1.0) as u64;
+        let window = ((SETTLE_WINDOW_S / run.dt_s).round() as u64).max(1);
+        let mut settle = Settling::default();
         for n in 0..steps {
             if n % CANCEL_POLL_STEPS == 0 && cancel() {
                 return Err(Error::Cancelled(format!(
@@ -66,6 +99,15 @@ impl CandidateSimulator for PlantSimulator {
                 )));
             }
             match plant.step() {
+                Ok(out) if self.early_stop => {
+                    settle.add(out, run.dt_s);
+                    if (n + 1) % window == 0 && settle.close_window(out) {
+                        let remaining = steps - (n + 1);
+                        if remaining > 0 && ground_stays(&plant, remaining as f64 * run.dt_s) {
+                            return Ok(settle.completed(remaining, plant.metrics().stuck));
+                        }
+                    }
+                }
                 Ok(_) => {}
                 // Tipping over is an outcome of the terrain: the candidate is disqualified.
                 Err(Error::TippedOver { .. }) => {
@@ -93,6 +135,10 @@ impl CandidateSimulator for PlantSimulator {
         "plant"
     }
 
+    fn for_on_demand(&self) -> Option<Box<dyn CandidateSimulator>> {
+        Some(Box::new(PlantSimulator::for_on_demand(self)))
+    }
+
     fn width_for(&self, radius_m: f64) -> Result<f64> {
         self.rover
             .actuator
@@ -105,10 +151,142 @@ impl CandidateSimulator for PlantSimulator {
     }
 
     fn inputs(&self) -> String {
+        // The quadrature's full runs keep the text (and so the fingerprint) they always had.
+        let mut options = String::new();
+        if self.contact != ContactModel::Exact {
+            options.push_str(&format!("contact={}:", self.contact));
+        }
+        if self.early_stop {
+            options.push_str("early_stop:");
+        }
         format!(
-            "plant:{:?}:{}",
+            "plant:{:?}:{options}{}",
             self.start,
             serde_json::to_string(&self.rover).unwrap_or_default()
         )
     }
+}
+
+/// Sums behind the run metrics (as the plant accumulates them) and the means of the last two
+/// windows of steps.
+#[derive(Debug, Clone, Default)]
+struct Settling {
+    steps: u64,
+    slip_sum: [f64; 3],
+    slip_n: [u64; 3],
+    egp_sum: f64,
+    egp_n: u64,
+    energy: f64,
+    dt: f64,
+    /// Current window: Σ slip per wheel, Σ egp, Σ power, steps, all wheels in contact.
+    win: ([f64; 3], f64, f64, u64, bool),
+    /// Means of the last closed window: slip per wheel, egp per wheel-step, power.
+    last: Option<([f64; 3], f64, f64)>,
+    /// The last two windows agreed.
+    steady: Option<([f64; 3], f64, f64)>,
+}
+
+impl Settling {
+    fn add(&mut self, o: &PlantState, dt: f64) {
+        self.dt = dt;
+        self.steps += 1;
+        self.energy += o.power_w * dt;
+        if self.win.3 == 0 {
+            self.win.4 = true;
+        }
+        for (i, w) in o.wheels.iter().enumerate() {
+            if w.in_contact {
+                self.slip_sum[i] += w.slip;
+                self.slip_n[i] += 1;
+                self.egp_sum += w.egp_pa;
+                self.egp_n += 1;
+                self.win.0[i] += w.slip;
+                self.win.1 += w.egp_pa;
+            } else {
+                self.win.4 = false;
+            }
+        }
+        self.win.2 += o.power_w;
+        self.win.3 += 1;
+    }
+
+    /// Closes the current window; true when it agrees with the previous one, every wheel
+    /// stayed in contact, no wheel is near the stuck slip and the rover moves.
+    fn close_window(&mut self, o: &PlantState) -> bool {
+        let (slip, egp, power, n, contact) = std::mem::take(&mut self.win);
+        let k = n.max(1) as f64;
+        let mean = (slip.map(|s| s / k), egp / (3.0 * k), power / k);
+        let agree =
+            |a: f64, b: f64, floor: f64| (a - b).abs() <= SETTLE_TOL * a.abs().max(b.abs()) + floor;
+        let moving = o.wheels.iter().all(|w| w.velocity_mps[0] > 0.01);
+        let calm = mean.0.iter().all(|s| s.abs() < 0.8 * STUCK_SLIP);
+        self.steady = match self.last {
+            Some(l)
+                if contact
+                    && moving
+                    && calm
+                    && (0..3).all(|i| agree(mean.0[i], l.0[i], SETTLE_FLOOR[0]))
+                    && agree(mean.1, l.1, SETTLE_FLOOR[2])
+                    && agree(mean.2, l.2, SETTLE_FLOOR[1]) =>
+            {
+                Some(mean)
+            }
+            _ => None,
+        };
+        self.last = Some(mean);
+        self.steady.is_some()
+    }
+
+    /// The metrics of the whole run, the `remaining` steps taken as the last window.
+    fn completed(&self, remaining: u64, stuck: bool) -> Metrics {
+        let (slip, egp, power) = self.steady.unwrap_or(([0.0; 3], 0.0, 0.0));
+        let r = remaining as f64;
+        let mean_slip: f64 = (0..3)
+            .map(|i| {
+                ((self.slip_sum[i] + slip[i] * r) / (self.slip_n[i] as f64 + r).max(1.0)).abs()
+            })
+            .sum::<f64>()
+            / 3.0;
+        let egp_pa = (self.egp_sum + egp * 3.0 * r) / (self.egp_n as f64 + 3.0 * r).max(1.0);
+        let t = (self.steps as f64 + r) * self.dt;
+        let power_w = (self.energy + power * r * self.dt) / t.max(1e-12);
+        Metrics {
+            slip: mean_slip,
+            egp_pa,
+            power_w: power_w.max(0.0),
+            stuck,
+        }
+    }
+}
+
+/// Whether the ground under the wheels stays one straight line of one soil for the next
+/// `seconds` of travel (at up to twice the current speed, at least 5 cm).
+fn ground_stays(plant: &Plant, seconds: f64) -> bool {
+    let o = plant.state();
+    let r = o.radius_m;
+    let speed = o
+        .wheels
+        .iter()
+        .map(|w| w.velocity_mps[0].abs())
+        .fold(0.0, f64::max);
+    let x0 = o
+        .wheels
+        .iter()
+        .map(|w| w.centre_m[0])
+        .fold(f64::INFINITY, f64::min)
+        - 1.1 * r;
+    let x1 = o
+        .wheels
+        .iter()
+        .map(|w| w.centre_m[0])
+        .fold(f64::NEG_INFINITY, f64::max)
+        + 1.1 * r
+        + (2.0 * speed * seconds).max(0.05);
+    let t = plant.terrain();
+    let (slope, soil) = (t.slope_rad(x0), t.soil_index_at(x0));
+    let n = ((x1 - x0) / GROUND_SAMPLE_M).ceil() as usize;
+    (0..=n).all(|k| {
+        let x = x0 + k as f64 * GROUND_SAMPLE_M;
+        (t.slope_rad(x) - slope).abs() < 1e-9 && t.soil_index_at(x) == soil
+    })
 }

@@ -1,0 +1,403 @@
+//! Tabulated rigid-wheel contact: the resultants of (4.12–4.14) for one soil and one wheel as
+//! smooth functions of entry angle θf and slip s, interpolated from the quadrature of
+//! [`rigid_forces`] on a fixed (θf, s) grid (the look-up contact model of Seegmiller & Kelly
+//! 2016; docs/contact_model.md).
+//!
+//! Grid nodes are computed on first use, one at a time, and kept: a run touches only the few
+//! cells its wheels pass through, so a table costs a few dozen quadratures, not thousands.
+//! The interpolant is bicubic Catmull–Rom (tensor product): it passes through every node,
+//! is C¹ in both variables, and its slip derivative — the one the plant's implicit step uses —
+//! is continuous. Tables are shared between threads and plants through a bounded cache keyed
+//! by the soil's parameters and the wheel's radius and width, bit for bit.
+
+use std::sync::{Arc, Mutex, OnceLock};
+
+use serde::{Deserialize, Serialize};
+
+use super::contact::{rigid_forces, ContactAngles, Wheel, WheelForces, MAX_ENTRY_RAD, SLIP_LIMIT};
+use super::soil::Soil;
+
+/// Which rigid-wheel contact model the plant evaluates.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactModel {
+    /// The quadrature of (4.12–4.14) at every evaluation (the reference).
+    #[default]
+    Exact,
+    /// Bicubic interpolation in a [`ContactTable`] of the same quadrature.
+    Tabulated,
+}
+
+impl ContactModel {
+    /// `exact` or `tabulated`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ContactModel::Exact => "exact",
+            ContactModel::Tabulated => "tabulated",
+        }
+    }
+}
+
+impl std::fmt::Display for ContactModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for ContactModel {
+    type Err = crate::error::Error;
+    fn from_str(s: &str) -> crate::error::Result<ContactModel> {
+        match s {
+            "exact" => Ok(ContactModel::Exact),
+            "tabulated" => Ok(ContactModel::Tabulated),
+            other => Err(crate::error::Error::InvalidParameter {
+                what: "contact model".into(),
+                value: f64::NAN,
+                reason: format!("'{other}': expected exact or tabulated"),
+            }),
+        }
+    }
+}
+
+/// Entry-angle spacing of the grid, rad (≈ 0.29°).
+pub const ENTRY_STEP_RAD: f64 = 0.005;
+/// Slip spacing of the grid.
+pub const SLIP_STEP: f64 = 0.01;
+
+/// Nodes along each side of a tile: storage is allocated a tile at a time, when first touched.
+const TILE: usize = 8;
+
+/// Tables kept in the shared cache (oldest dropped first). A table holds only the tiles its
+/// runs touched (≈ 2 KB each; a run on one terrain touches a few dozen).
+const CACHE_CAPACITY: usize = 32;
+
+/// One tile of grid nodes, each computed on first use.
+struct Tile([OnceLock<[f64; 3]>; TILE * TILE]);
+
+/// Identity of a table: the soil's model parameters and the wheel, bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct TableKey {
+    soil: [u64; 9],
+    wheel: [u64; 2],
+}
+
+impl TableKey {
+    pub fn new(soil: &Soil, wheel: &Wheel) -> TableKey {
+        TableKey {
+            soil: [
+                soil.n.to_bits(),
+                soil.kc.to_bits(),
+                soil.kphi.to_bits(),
+                soil.cohesion_pa.to_bits(),
+                soil.friction_angle_deg.to_bits(),
+                soil.shear_modulus_m.to_bits(),
+                soil.a0.to_bits(),
+                soil.a1.to_bits(),
+                soil.lambda.to_bits(),
+            ],
+            wheel: [wheel.radius_m.to_bits(), wheel.width_m.to_bits()],
+        }
+    }
+}
+
+/// Resultants and their slip derivative from a table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TabulatedForces {
+    pub forces: WheelForces,
+    /// ∂(Fx, Fz, T)/∂s.
+    pub d_ds: [f64; 3],
+}
+
+/// Fx, Fz, T of one soil and wheel over θf ∈ [0, 80°] and s ∈ [−2, 2].
+pub struct ContactTable {
+    key: TableKey,
+    soil: Soil,
+    wheel: Wheel,
+    n_entry: usize,
+    n_slip: usize,
+    /// Tiles per row of the grid (along slip).
+    tiles_per_row: usize,
+    tiles: Box<[OnceLock<Box<Tile>>]>,
+}
+
+impl std::fmt::Debug for ContactTable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ContactTable")
+            .field("soil", &self.soil.name)
+            .field("wheel", &self.wheel)
+            .field("nodes_computed", &self.nodes_computed())
+            .finish()
+    }
+}
+
+/// Catmull–Rom weights of the four nodes around t ∈ [0, 1] and their t-derivatives.
+#[inline]
+fn catmull_rom(t: f64) -> ([f64; 4], [f64; 4]) {
+    let (t2, t3) = (t * t, t * t * t);
+    (
+        [
+            0.5 * (-t + 2.0 * t2 - t3),
+            0.5 * (2.0 - 5.0 * t2 + 3.0 * t3),
+            0.5 * (t + 4.0 * t2 - 3.0 * t3),
+            0.5 * (-t2 + t3),
+        ],
+        [
+            0.5 * (-1.0 + 4.0 * t - 3.0 * t2),
+            0.5 * (-10.0 * t + 9.0 * t2),
+            0.5 * (1.0 + 8.0 * t - 9.0 * t2),
+            0.5 * (-2.0 * t + 3.0 * t2),
+        ],
+    )
+}
+
+/// Cell index and offset of `x` on a grid of `n` nodes from `lo` with spacing `h`.
+#[inline]
+fn locate(x: f64, lo: f64, h: f64, n: usize) -> (usize, f64) {
+    let u = ((x - lo) / h).clamp(0.0, (n - 1) as f64);
+    let i = (u.floor() as usize).min(n - 2);
+    (i, u - i as f64)
+}
+
+impl ContactTable {
+    /// An empty table (nodes are computed on first use).
+    pub fn new(soil: &Soil, wheel: &Wheel) -> ContactTable {
+        let n_entry = (MAX_ENTRY_RAD / ENTRY_STEP_RAD).ceil() as usize + 1;
+        let n_slip = (2.0 * SLIP_LIMIT / SLIP_STEP).round() as usize + 1;
+        let tiles_per_row = n_slip.div_ceil(TILE);
+        ContactTable {
+            key: TableKey::new(soil, wheel),
+            soil: soil.clone(),
+            wheel: *wheel,
+            n_entry,
+            n_slip,
+            tiles_per_row,
+            tiles: (0..n_entry.div_ceil(TILE) * tiles_per_row)
+                .map(|_| OnceLock::new())
+                .collect(),
+        }
+    }
+
+    /// The shared table of `soil` and `wheel` (made on first request, kept in a bounded cache).
+    pub fn shared(soil: &Soil, wheel: &Wheel) -> Arc<ContactTable> {
+        static CACHE: OnceLock<Mutex<Vec<Arc<ContactTable>>>> = OnceLock::new();
+        let key = TableKey::new(soil, wheel);
+        let cache = CACHE.get_or_init(|| Mutex::new(Vec::new()));
+        // A poisoned lock only means another thread panicked while holding it; the list of
+        // tables itself is always consistent.
+        let mut list = cache.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(t) = list.iter().find(|t| t.key == key) {
+            return Arc::clone(t);
+        }
+        let table = Arc::new(ContactTable::new(soil, wheel));
+        if list.len() >= CACHE_CAPACITY {
+            list.remove(0);
+        }
+        list.push(Arc::clone(&table));
+        table
+    }
+
+    pub fn key(&self) -> TableKey {
+        self.key
+    }
+
+    pub fn wheel(&self) -> Wheel {
+        self.wheel
+    }
+
+    /// Grid nodes computed so far.
+    pub fn nodes_computed(&self) -> usize {
+        self.tiles
+            .iter()
+            .filter_map(|t| t.get())
+            .map(|t| t.0.iter().filter(|n| n.get().is_some()).count())
+            .sum()
+    }
+
+    /// Entry angle of grid row i, rad.
+    fn entry_at(i: usize) -> f64 {
+        (i as f64 * ENTRY_STEP_RAD).min(MAX_ENTRY_RAD)
+    }
+
+    /// Slip of grid column j.
+    fn slip_at(j: usize) -> f64 {
+        (-SLIP_LIMIT + j as f64 * SLIP_STEP).clamp(-SLIP_LIMIT, SLIP_LIMIT)
+    }
+
+    /// The quadrature at node (i, j): exactly what [`rigid_forces`] gives there.
+    fn node(&self, i: usize, j: usize) -> [f64; 3] {
+        let tile = self.tiles[(i / TILE) * self.tiles_per_row + j / TILE]
+            .get_or_init(|| Box::new(Tile(std::array::from_fn(|_| OnceLock::new()))));
+        *tile.0[(i % TILE) * TILE + j % TILE].get_or_init(|| {
+            let (t, s) = (Self::entry_at(i), Self::slip_at(j));
+            let f = rigid_forces(
+                &self.soil,
+                &self.wheel,
+                ContactAngles::from_entry(&self.soil, t, s),
+                s,
+            );
+            [f.drawbar_pull_n, f.vertical_n, f.torque_nm]
+        })
+    }
+
+    /// Node value, linearly extrapolated one node past the grid's edges.
+    #[inline]
+    fn node_ext(&self, i: isize, j: isize) -> [f64; 3] {
+        let clamp = |k: isize, n: usize| -> (usize, usize, bool) {
+            if k < 0 {
+                (0, 1, true)
+            } else if k as usize >= n {
+                (n - 1, n - 2, true)
+            } else {
+                (k as usize, k as usize, false)
+            }
+        };
+        let (i0, i1, ei) = clamp(i, self.n_entry);
+        let (j0, j1, ej) = clamp(j, self.n_slip);
+        let lin =
+            |a: [f64; 3], b: [f64; 3]| [2.0 * a[0] - b[0], 2.0 * a[1] - b[1], 2.0 * a[2] - b[2]];
+        match (ei, ej) {
+            (false, false) => self.node(i0, j0),
+            (true, false) => lin(self.node(i0, j0), self.node(i1, j0)),
+            (false, true) => lin(self.node(i0, j0), self.node(i0, j1)),
+            (true, true) => {
+                let a = lin(self.node(i0, j0), self.node(i1, j0));
+                let b = lin(self.node(i0, j1), self.node(i1, j1));
+                lin(a, b)
+            }
+        }
+    }
+
+    /// Fx, Fz, T at entry angle `entry_rad` and slip `slip` (both held inside the grid), with
+    /// their slip derivative.
+    pub fn forces(&self, entry_rad: f64, slip: f64) -> TabulatedForces {
+        if entry_rad <= 0.0 {
+            return TabulatedForces {
+                forces: WheelForces::default(),
+                d_ds: [0.0; 3],
+            };
+        }
+        let (i, t) = locate(entry_rad, 0.0, ENTRY_STEP_RAD, self.n_entry);
+        let (j, u) = locate(slip, -SLIP_LIMIT, SLIP_STEP, self.n_slip);
+        let (wt, _) = catmull_rom(t);
+        let (ws, dws) = catmull_rom(u);
+        let (mut f, mut d) = ([0.0; 3], [0.0; 3]);
+        for (a, wa) in wt.iter().enumerate() {
+            let ia = i as isize - 1 + a as isize;
+            let col = [
+                self.node_ext(ia, j as isize - 1),
+                self.node_ext(ia, j as isize),
+                self.node_ext(ia, j as isize + 1),
+                self.node_ext(ia, j as isize + 2),
+            ];
+            let mut row = [0.0; 3];
+            let mut drow = [0.0; 3];
+            for (b, v) in col.iter().enumerate() {
+                for k in 0..3 {
+                    row[k] += ws[b] * v[k];
+                    drow[k] += dws[b] * v[k];
+                }
+            }
+            for k in 0..3 {
+                f[k] += wa * row[k];
+                d[k] += wa * drow[k];
+            }
+        }
+        TabulatedForces {
+            forces: WheelForces {
+                drawbar_pull_n: f[0],
+                vertical_n: f[1],
+                torque_nm: f[2],
+            },
+            d_ds: [d[0] / SLIP_STEP, d[1] / SLIP_STEP, d[2] / SLIP_STEP],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64, rel: f64, abs: f64) -> bool {
+        (a - b).abs() <= rel * b.abs().max(a.abs()) + abs
+    }
+
+    #[test]
+    fn nodes_are_the_quadrature_and_cells_are_close_to_it() {
+        let soil = Soil::builtin("dry_sand").unwrap();
+        let wheel = Wheel::new(0.15, 0.2).unwrap();
+        let table = ContactTable::new(&soil, &wheel);
+        // On a node the interpolant is the quadrature itself.
+        let (t, s) = (30.0 * ENTRY_STEP_RAD, -SLIP_LIMIT + 60.0 * SLIP_STEP);
+        let exact = rigid_forces(&soil, &wheel, ContactAngles::from_entry(&soil, t, s), s);
+        let got = table.forces(t, s).forces;
+        assert!(close(got.vertical_n, exact.vertical_n, 1e-12, 1e-12));
+        assert!(close(
+            got.drawbar_pull_n,
+            exact.drawbar_pull_n,
+            1e-12,
+            1e-12
+        ));
+        // Between nodes, in the driving range, within 0.2 % of the load scale.
+        for k in 0..200 {
+            let t = 0.1 + 0.4 * ((k * 37 % 200) as f64 / 200.0) + 0.0013;
+            let s = -0.3 + 1.2 * (k as f64 / 200.0) + 0.0017;
+            let e = rigid_forces(&soil, &wheel, ContactAngles::from_entry(&soil, t, s), s);
+            let g = table.forces(t, s).forces;
+            let scale = e.vertical_n.abs();
+            assert!(
+                (g.vertical_n - e.vertical_n).abs() < 2e-3 * scale,
+                "Fz at {t} {s}"
+            );
+            assert!(
+                (g.drawbar_pull_n - e.drawbar_pull_n).abs() < 2e-3 * scale,
+                "Fx at {t} {s}"
+            );
+            assert!(
+                (g.torque_nm - e.torque_nm).abs() < 2e-3 * scale * wheel.radius_m,
+                "T at {t} {s}"
+            );
+        }
+        assert!(table.nodes_computed() < table.n_entry * table.n_slip / 4);
+    }
+
+    #[test]
+    fn slip_derivative_matches_a_difference_quotient_and_is_continuous() {
+        let soil = Soil::builtin("sandy_loam").unwrap();
+        let wheel = Wheel::new(0.14, 0.21).unwrap();
+        let table = ContactTable::new(&soil, &wheel);
+        let t = 0.31;
+        let h = 1e-6;
+        let mut last: Option<f64> = None;
+        // Across a cell boundary the derivative does not jump.
+        for k in 0..=40 {
+            let s = 0.2 + SLIP_STEP * (k as f64 / 20.0) - 1e-9;
+            let d = table.forces(t, s).d_ds;
+            let q = (table.forces(t, s + h).forces.drawbar_pull_n
+                - table.forces(t, s - h).forces.drawbar_pull_n)
+                / (2.0 * h);
+            assert!(close(d[0], q, 1e-5, 1e-6), "{d:?} vs {q} at s = {s}");
+            if let Some(l) = last {
+                assert!(
+                    (d[0] - l).abs() < 0.05 * l.abs().max(1.0),
+                    "jump at s = {s}"
+                );
+            }
+            last = Some(d[0]);
+        }
+    }
+
+    #[test]
+    fn shared_tables_are_one_per_soil_and_wheel() {
+        let soil = Soil::builtin("clayey_soil").unwrap();
+        let a = ContactTable::shared(&soil, &Wheel::new(0.151, 0.2).unwrap());
+        let b = ContactTable::shared(&soil, &Wheel::new(0.151, 0.2).unwrap());
+        let c = ContactTable::shared(&soil, &Wheel::new(0.152, 0.2).unwrap());
+        assert!(Arc::ptr_eq(&a, &b));
+        assert!(!Arc::ptr_eq(&a, &c));
+        assert_eq!(
+            "tabulated".parse::<ContactModel>().unwrap(),
+            ContactModel::Tabulated
+        );
+        assert!("quadrature".parse::<ContactModel>().is_err());
+    }
+}
