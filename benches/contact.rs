@@ -1,13 +1,14 @@
 //! Contact model timings: one rigid force evaluation (target ≤ 2 µs), one rigid equilibrium
 //! solve (target ≤ 30 µs) against the previous solver (roots' Brent on θ, eps 1e-10) as a
-//! same-run baseline, and the elastic model.
+//! same-run baseline, the elastic model, and one look-up in the tabulated contact model
+//! (docs/contact_model.md) beside the force evaluation it replaces.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use wheel_reconfig::physics::contact::{
     rigid_equilibrium, rigid_forces, ContactAngles, Wheel, MAX_ENTRY_RAD,
 };
 use wheel_reconfig::physics::elastic::{elastic_equilibrium, elastic_forces};
-use wheel_reconfig::physics::Soil;
+use wheel_reconfig::physics::{ContactTable, Soil};
 
 fn bench(c: &mut Criterion) {
     let soil = Soil::builtin("dry_sand").unwrap();
@@ -17,6 +18,12 @@ fn bench(c: &mut Criterion) {
 
     c.bench_function("rigid_forces", |b| {
         b.iter(|| rigid_forces(black_box(&soil), black_box(&wheel), black_box(angles), slip))
+    });
+    // The table's nodes around the point are filled by the first call.
+    let table = ContactTable::new(&soil, &wheel);
+    table.forces(0.37, slip);
+    c.bench_function("tabulated_forces_with_slip_derivative", |b| {
+        b.iter(|| table.forces(black_box(0.37), black_box(slip)))
     });
     c.bench_function("rigid_equilibrium", |b| {
         b.iter(|| rigid_equilibrium(black_box(&soil), black_box(&wheel), black_box(load), slip))

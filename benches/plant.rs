@@ -1,15 +1,22 @@
-//! Real-time factor of the plant: 10 s simulated on one core, at the 1 ms default step and
-//! at the recommended 5 ms step (both pass the halving check). RTF = 10 s / measured time.
-//! The single force evaluation is the in-run baseline: on a loaded machine report the step
-//! cost as a multiple of it.
+//! Cost of one plant step, exact and tabulated contact, against the in-run baseline of one
+//! rigid-wheel force evaluation (4.12–4.14); and the real-time factor of 10 s simulated at
+//! the recommended 5 ms step. On a loaded machine compare the ratios, not the times.
+//!
+//! Besides criterion's report, the bench prints a summary line per case: the median of
+//! repeated timings of 2,000 steps (10 s at 5 ms, rolling start) divided by the median of
+//! the same-run baseline.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use std::time::Duration;
+use std::hint::black_box;
+use std::time::{Duration, Instant};
 use wheel_reconfig::physics::contact::{self, ContactAngles, Wheel};
-use wheel_reconfig::physics::Soil;
+use wheel_reconfig::physics::{ContactModel, Soil};
 use wheel_reconfig::plant::{run, Drive, Plant, RoverConfig, Setup, Start, Terrain};
 
-fn plant(terrain: &str, start: Start, dt: f64) -> Plant {
+const STEPS: u64 = 2000;
+const DT: f64 = 0.005;
+
+fn plant(terrain: &str, start: Start, dt: f64, model: ContactModel) -> Plant {
     let t = Terrain::from_spec(terrain, Soil::builtin("dry_sand").expect("soil")).expect("terrain");
     let setup = Setup {
         dt_s: dt,
@@ -17,36 +24,89 @@ fn plant(terrain: &str, start: Start, dt: f64) -> Plant {
         drive: Drive::Duty(50.0),
         ..Setup::default()
     };
-    Plant::new(RoverConfig::builtin().expect("config"), t, setup).expect("plant")
+    Plant::with_contact(RoverConfig::builtin().expect("config"), t, setup, model).expect("plant")
+}
+
+fn baseline() -> impl FnMut() -> f64 {
+    let soil = Soil::builtin("dry_sand").expect("soil");
+    let wheel = Wheel::new(0.15, 0.2).expect("wheel");
+    let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
+    move || contact::rigid_forces(&soil, &wheel, black_box(angles), 0.05).vertical_n
+}
+
+/// Median over `reps` of `f`'s time, s.
+fn median(reps: usize, mut f: impl FnMut()) -> f64 {
+    let mut t: Vec<f64> = (0..reps)
+        .map(|_| {
+            let s = Instant::now();
+            f();
+            s.elapsed().as_secs_f64()
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    t[reps / 2]
 }
 
 fn bench(c: &mut Criterion) {
-    let mut g = c.benchmark_group("plant_10s");
+    let mut g = c.benchmark_group("plant");
     g.sample_size(10)
         .measurement_time(Duration::from_secs(3))
         .warm_up_time(Duration::from_millis(500));
-    for (terrain, start) in [("flat", Start::Rest), ("bump:0.15", Start::Moving)] {
-        for dt in [0.001, 0.005] {
-            let base = plant(terrain, start, dt);
-            g.bench_function(format!("{terrain}/dt={dt}"), |b| {
+    let mut base = baseline();
+    g.bench_function("baseline_one_rigid_force_evaluation", |b| b.iter(&mut base));
+    let cases = [
+        ("flat", Start::Moving),
+        ("bump:0.15", Start::Moving),
+        ("slope:15", Start::Moving),
+    ];
+    for (terrain, start) in cases {
+        for model in [ContactModel::Exact, ContactModel::Tabulated] {
+            let p0 = plant(terrain, start, DT, model);
+            g.bench_function(format!("10s_dt{DT}/{terrain}/{model}"), |b| {
                 b.iter(|| {
-                    let mut p = base.clone();
+                    let mut p = p0.clone();
                     run(&mut p, 10.0, None).expect("run").metrics.distance_m
                 })
             });
         }
     }
-    // Baseline in the same run: one rigid-wheel force evaluation (4.12–4.14).
-    let soil = Soil::builtin("dry_sand").expect("soil");
-    let wheel = Wheel::new(0.15, 0.2).expect("wheel");
-    let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
-    g.bench_function("baseline_one_rigid_force_evaluation", |b| {
-        b.iter(|| contact::rigid_forces(&soil, &wheel, std::hint::black_box(angles), 0.05))
-    });
-    g.bench_function("plant_new_static_equilibrium", |b| {
-        b.iter(|| plant("flat", Start::Rest, 0.005))
+    g.bench_function("plant_new_rolling_start", |b| {
+        b.iter(|| plant("flat", Start::Moving, DT, ContactModel::Exact))
     });
     g.finish();
+
+    // Same-run ratios.
+    let mut base = baseline();
+    let n_base = 20_000;
+    let t_base = median(15, || {
+        for _ in 0..n_base {
+            black_box(base());
+        }
+    }) / n_base as f64;
+    println!(
+        "\nbaseline: one rigid force evaluation {:.3} µs",
+        t_base * 1e6
+    );
+    for (terrain, start) in cases {
+        for model in [ContactModel::Exact, ContactModel::Tabulated] {
+            let p0 = plant(terrain, start, DT, model);
+            // Warm the shared contact table as a long run would have it.
+            run(&mut p0.clone(), 10.0, None).expect("run");
+            let t = median(9, || {
+                let mut p = p0.clone();
+                for _ in 0..STEPS {
+                    black_box(p.step().expect("step"));
+                }
+            }) / STEPS as f64;
+            println!(
+                "plant step {terrain:>9} {model:>9}: {:.3} µs = {:.2} rigid force evaluations \
+                 (real-time factor at {DT} s: {:.0}×)",
+                t * 1e6,
+                t / t_base,
+                DT / t
+            );
+        }
+    }
 }
 
 criterion_group!(benches, bench);

@@ -1,16 +1,34 @@
 //! Look-up table: one look-up (target ≤ 1 µs), one on-demand decision over all default
-//! candidates on one terrain (target ≤ 100 ms on one core), building the shipped grid
-//! (target ≤ 60 s on 2 cores).
+//! candidates on one terrain (target ≤ 30 ms: all cores, tabulated contact, runs that stop
+//! once settled) next to the full single-thread quadrature runs it replaces, and building
+//! the shipped grid (2 threads).
+//!
+//! The summary printed after criterion's report gives every on-demand figure with the
+//! same-run baseline of one rigid-wheel force evaluation (4.12–4.14) beside it: "warm" is a
+//! decision on a soil whose contact tables earlier decisions filled, "cold" one on a soil
+//! never seen (its tables fill during the decision).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::path::Path;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 use wheel_reconfig::cli::table::simulator_by_name;
+use wheel_reconfig::physics::contact::{rigid_forces, ContactAngles, Wheel};
 use wheel_reconfig::physics::Soil;
 use wheel_reconfig::table::{build, candidates, Grid, OnDemand, Query, Table, TerrainKind};
 
 const GRID: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/config/table_grid.yaml");
 const TABLE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/config/lookup_table.yaml");
+
+const CASES: [(&str, TerrainKind); 3] = [
+    ("slope_12.5", TerrainKind::Slope { slope_deg: 12.5 }),
+    ("bump_0.2", TerrainKind::Obstacle { height_m: 0.2 }),
+    ("slope_-10", TerrainKind::Slope { slope_deg: -10.0 }),
+];
+
+fn median(mut t: Vec<f64>) -> f64 {
+    t.sort_by(f64::total_cmp);
+    t[t.len() / 2]
+}
 
 fn benches(c: &mut Criterion) {
     let table = Table::load(Path::new(TABLE), None).expect("shipped table");
@@ -27,15 +45,16 @@ fn benches(c: &mut Criterion) {
 
     let cands = candidates(&grid, sim.as_ref()).expect("candidates");
     let soil = Soil::builtin("dry_sand").expect("soil");
+    let wheel = Wheel::new(0.15, 0.2).expect("wheel");
+    let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
     let mut g = c.benchmark_group("slow");
-    g.sample_size(10).measurement_time(Duration::from_secs(10));
+    g.sample_size(10).measurement_time(Duration::from_secs(5));
+    g.bench_function("baseline_one_rigid_force_evaluation", |b| {
+        b.iter(|| rigid_forces(&soil, &wheel, black_box(angles), 0.05))
+    });
     // The headline case (a slope between grid points), a bump at the grid's largest
     // obstacle and a descent (outside the grid).
-    for (label, terrain) in [
-        ("slope_12.5", TerrainKind::Slope { slope_deg: 12.5 }),
-        ("bump_0.2", TerrainKind::Obstacle { height_m: 0.2 }),
-        ("slope_-10", TerrainKind::Slope { slope_deg: -10.0 }),
-    ] {
+    for (label, terrain) in CASES {
         g.bench_function(
             format!("on_demand_decision_{}_9_candidates_{label}", table.model),
             |b| b.iter(|| OnDemand::decide(sim.as_ref(), &grid, &cands, &soil, terrain, &|| false)),
@@ -46,6 +65,56 @@ fn benches(c: &mut Criterion) {
         |b| b.iter(|| build(&grid, &table.rover, sim.as_ref(), 2, &|| {})),
     );
     g.finish();
+
+    // Same-run summary: each repetition times the baseline right before the decision.
+    let baseline = || {
+        let n = 20_000;
+        let s = Instant::now();
+        for _ in 0..n {
+            black_box(rigid_forces(&soil, &wheel, black_box(angles), 0.05));
+        }
+        s.elapsed().as_secs_f64() / n as f64
+    };
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!("\non-demand decisions, 9 candidates, {cores} cores, dry_sand:");
+    let mut fresh = 0u32;
+    for (label, terrain) in CASES {
+        let (mut base, mut warm, mut cold, mut full) = (vec![], vec![], vec![], vec![]);
+        for _ in 0..7 {
+            base.push(baseline());
+            let s = Instant::now();
+            OnDemand::decide(sim.as_ref(), &grid, &cands, &soil, terrain, &|| false)
+                .expect("decide");
+            warm.push(s.elapsed().as_secs_f64());
+            // A soil no decision has seen: its contact tables start empty.
+            fresh += 1;
+            let mut other = soil.clone();
+            other.kphi *= 1.0 + 1e-9 * f64::from(fresh);
+            let s = Instant::now();
+            OnDemand::decide(sim.as_ref(), &grid, &cands, &other, terrain, &|| false)
+                .expect("decide");
+            cold.push(s.elapsed().as_secs_f64());
+        }
+        for _ in 0..3 {
+            let s = Instant::now();
+            OnDemand::decide_with(sim.as_ref(), &grid, &cands, &soil, terrain, &|| false)
+                .expect("decide");
+            full.push(s.elapsed().as_secs_f64());
+        }
+        let b = median(base);
+        let (w, c, f) = (median(warm), median(cold), median(full));
+        println!(
+            "  {label:>10}: warm {:.1} ms ({:.0} evaluations), cold {:.1} ms ({:.0}), \
+             full quadrature runs on one core {:.1} ms ({:.0}); baseline {:.3} µs",
+            w * 1e3,
+            w / b,
+            c * 1e3,
+            c / b,
+            f * 1e3,
+            f / b,
+            b * 1e6
+        );
+    }
 }
 
 criterion_group!(table, benches);

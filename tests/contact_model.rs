@@ -246,3 +246,44 @@ fn on_demand_early_stop_and_table_keep_the_choice() {
         }
     }
 }
+
+#[test]
+fn simulate_takes_the_contact_model_and_refuses_an_unknown_one() {
+    let metrics = |model: &str| -> serde_json::Value {
+        let out = assert_cmd::Command::cargo_bin("wheel-reconfig")
+            .expect("binary")
+            .args([
+                "simulate",
+                "--terrain",
+                "slope:10",
+                "--duration",
+                "5",
+                "--dt",
+                "0.005",
+            ])
+            .args(["--start", "moving", "--json", "--contact", model])
+            .output()
+            .expect("run");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).expect("JSON metrics")
+    };
+    let (e, t) = (metrics("exact"), metrics("tabulated"));
+    let energy = |v: &serde_json::Value| v["energy_j"].as_f64().expect("energy_j");
+    assert_ne!(energy(&e), energy(&t));
+    assert!(rel(energy(&t), energy(&e), 1e-3) < BAR, "{e} vs {t}");
+    let out = assert_cmd::Command::cargo_bin("wheel-reconfig")
+        .expect("binary")
+        .args(["simulate", "--contact", "quadrature"])
+        .output()
+        .expect("run");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--contact") && err.contains("exact or tabulated"),
+        "{err}"
+    );
+}

@@ -53,6 +53,10 @@ pub struct Args {
     /// Rover configuration file (default: the built-in config/rover.yaml).
     #[arg(long)]
     pub rover: Option<PathBuf>,
+    /// Rolling contact: exact (quadrature of 4.12–4.14) or tabulated (its interpolated
+    /// table, docs/contact_model.md).
+    #[arg(long, default_value = "exact")]
+    pub contact: crate::physics::ContactModel,
 }
 
 #[derive(Debug, Clone, Copy, clap::ValueEnum)]
@@ -95,7 +99,7 @@ pub fn build(args: &Args) -> anyhow::Result<Plant> {
         },
         drive,
     };
-    Ok(Plant::new(config, terrain, setup)?)
+    Ok(Plant::with_contact(config, terrain, setup, args.contact)?)
 }
 
 /// Runs `simulate`.

@@ -52,6 +52,10 @@ pub struct BuildArgs {
     /// config/rover.yaml); the table records it. Default: the shipped rover.
     #[arg(long)]
     pub rover: Option<PathBuf>,
+    /// Rolling contact of the plant: exact (quadrature, the shipped table's) or tabulated
+    /// (docs/contact_model.md).
+    #[arg(long, default_value = "exact")]
+    pub contact: crate::physics::ContactModel,
     /// Print a JSON summary instead of text.
     #[arg(long)]
     pub json: bool,
@@ -147,8 +151,15 @@ fn run_build(a: &BuildArgs) -> anyhow::Result<()> {
         a.rover.is_none() || a.model == Model::Plant,
         "--rover needs --model plant (the steady model has no rover)"
     );
+    anyhow::ensure!(
+        a.contact == crate::physics::ContactModel::Exact || a.model == Model::Plant,
+        "--contact needs --model plant (the steady model has no plant contact)"
+    );
     let sim = match a.model {
-        Model::Plant => Box::new(PlantSimulator::on(rover.clone())),
+        Model::Plant => Box::new(PlantSimulator {
+            contact: a.contact,
+            ..PlantSimulator::on(rover.clone())
+        }),
         Model::Steady => simulator(a.model)?,
     };
     let cores = std::thread::available_parallelism()

@@ -45,11 +45,11 @@ impl ContactAngles {
     /// Angles for entry angle θf on undisturbed level soil: θr from λ (4.8, erratum: negative)
     /// and θm from a0, a1 and slip (4.10), held inside [θr, θf] (a0 + a1·s may leave [0, 1]).
     pub fn from_entry(soil: &Soil, entry_rad: f64, slip: f64) -> ContactAngles {
+        let exit_rad = exit_angle(soil.lambda, entry_rad);
         ContactAngles {
             entry_rad,
-            exit_rad: exit_angle(soil.lambda, entry_rad),
-            max_stress_rad: max_stress_angle(soil, entry_rad, slip)
-                .clamp(exit_angle(soil.lambda, entry_rad), entry_rad),
+            exit_rad,
+            max_stress_rad: max_stress_angle(soil, entry_rad, slip).clamp(exit_rad, entry_rad),
         }
     }
 

@@ -106,6 +106,8 @@ pub struct TabulatedForces {
     pub forces: WheelForces,
     /// ∂(Fx, Fz, T)/∂s.
     pub d_ds: [f64; 3],
+    /// ∂(Fx, Fz, T)/∂θf, per rad.
+    pub d_dentry: [f64; 3],
 }
 
 /// Fx, Fz, T of one soil and wheel over θf ∈ [0, 80°] and s ∈ [−2, 2].
@@ -274,14 +276,15 @@ impl ContactTable {
             return TabulatedForces {
                 forces: WheelForces::default(),
                 d_ds: [0.0; 3],
+                d_dentry: [0.0; 3],
             };
         }
         let (i, t) = locate(entry_rad, 0.0, ENTRY_STEP_RAD, self.n_entry);
         let (j, u) = locate(slip, -SLIP_LIMIT, SLIP_STEP, self.n_slip);
-        let (wt, _) = catmull_rom(t);
+        let (wt, dwt) = catmull_rom(t);
         let (ws, dws) = catmull_rom(u);
-        let (mut f, mut d) = ([0.0; 3], [0.0; 3]);
-        for (a, wa) in wt.iter().enumerate() {
+        let (mut f, mut d, mut dt) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+        for (a, (wa, dwa)) in wt.iter().zip(&dwt).enumerate() {
             let ia = i as isize - 1 + a as isize;
             let col = [
                 self.node_ext(ia, j as isize - 1),
@@ -300,6 +303,7 @@ impl ContactTable {
             for k in 0..3 {
                 f[k] += wa * row[k];
                 d[k] += wa * drow[k];
+                dt[k] += dwa * row[k];
             }
         }
         TabulatedForces {
@@ -309,7 +313,43 @@ impl ContactTable {
                 torque_nm: f[2],
             },
             d_ds: [d[0] / SLIP_STEP, d[1] / SLIP_STEP, d[2] / SLIP_STEP],
+            d_dentry: [
+                dt[0] / ENTRY_STEP_RAD,
+                dt[1] / ENTRY_STEP_RAD,
+                dt[2] / ENTRY_STEP_RAD,
+            ],
         }
+    }
+
+    /// The self-propelled point of the tabulated wheel under `load_n`: the entry angle and
+    /// slip at which Fz = W and Fx = 0, by Newton's method on both from (`entry_guess`, 0),
+    /// within slip bounds `[lo, hi]`. `None` when it does not converge there (the caller
+    /// then takes the bracketing search).
+    pub fn self_propelled(
+        &self,
+        load_n: f64,
+        entry_guess: f64,
+        lo: f64,
+        hi: f64,
+    ) -> Option<(f64, f64, TabulatedForces)> {
+        let (mut t, mut s) = (entry_guess.clamp(1e-3, MAX_ENTRY_RAD), 0.0f64.clamp(lo, hi));
+        for _ in 0..40 {
+            let f = self.forces(t, s);
+            let (r1, r2) = (f.forces.vertical_n - load_n, f.forces.drawbar_pull_n);
+            if r1.abs() <= 1e-9 * load_n && r2.abs() <= 1e-9 * load_n {
+                return Some((t, s, f));
+            }
+            let (a, b, c, d) = (f.d_dentry[1], f.d_ds[1], f.d_dentry[0], f.d_ds[0]);
+            let det = a * d - b * c;
+            if !det.is_finite() || det.abs() < 1e-300 {
+                return None;
+            }
+            let dt = ((d * r1 - b * r2) / det).clamp(-0.1, 0.1);
+            let ds = ((a * r2 - c * r1) / det).clamp(-0.2, 0.2);
+            t = (t - dt).clamp(1e-3, MAX_ENTRY_RAD);
+            s = (s - ds).clamp(lo, hi);
+        }
+        None
     }
 }
 
@@ -384,6 +424,27 @@ mod tests {
             }
             last = Some(d[0]);
         }
+    }
+
+    #[test]
+    fn self_propelled_point_carries_the_load_without_pull() {
+        let soil = Soil::builtin("dry_sand").unwrap();
+        let wheel = Wheel::new(0.15, 0.2).unwrap();
+        let table = ContactTable::new(&soil, &wheel);
+        let (t, s, f) = table.self_propelled(110.0, 0.3, -0.5, 0.95).unwrap();
+        assert!((f.forces.vertical_n - 110.0).abs() < 1e-6, "{f:?}");
+        assert!(f.forces.drawbar_pull_n.abs() < 1e-6, "{f:?}");
+        // The quadrature agrees at that point, to the table's accuracy.
+        let e = rigid_forces(&soil, &wheel, ContactAngles::from_entry(&soil, t, s), s);
+        assert!((e.vertical_n - 110.0).abs() < 0.05, "{e:?}");
+        assert!(e.drawbar_pull_n.abs() < 0.05, "{e:?}");
+        assert!(s > 0.0 && s < 0.2 && t > 0.1 && t < 0.6, "{t} {s}");
+        // Entry-angle derivative against a difference quotient.
+        let h = 1e-6;
+        let q = (table.forces(t + h, s).forces.vertical_n
+            - table.forces(t - h, s).forces.vertical_n)
+            / (2.0 * h);
+        assert!(close(f.d_dentry[1], q, 1e-5, 1e-6), "{f:?} {q}");
     }
 
     #[test]

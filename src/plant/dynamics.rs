@@ -555,8 +555,13 @@ impl Dynamics {
         // implicit in the step (j_next = j + dt·w), so its force is taken at j + dt·w.
         let patch = 2.0 * r * entry;
         let w_slip = rim - v_t;
-        let rest_cap = soil.cohesion_pa * wheel.width_m * patch
-            + fn_elastic.max(0.0) * soil.friction_angle_rad().tan();
+        // (Only a wheel near rest uses it.)
+        let rest_cap = if mu < 1.0 {
+            soil.cohesion_pa * wheel.width_m * patch
+                + fn_elastic.max(0.0) * soil.friction_angle_rad().tan()
+        } else {
+            0.0
+        };
         let (f_rest, df_rest_dw) = if mu < 1.0 && !clamped {
             let cap = rest_cap;
             let k0 = soil.shear_modulus_m;

@@ -12,7 +12,7 @@ use super::metrics::StuckDetector;
 use super::terrain::Terrain;
 use crate::error::{in_range, positive, Error, Result};
 use crate::physics::contact::{self, ContactAngles, Wheel};
-use crate::physics::contact_table::ContactModel;
+use crate::physics::contact_table::{ContactModel, ContactTable};
 use crate::physics::motor::MotorOutput;
 use crate::physics::Motor;
 
@@ -389,6 +389,16 @@ impl Plant {
         let wheel = self.wheel();
         let soil = self.terrain.soil_at(self.kin().wheel[i].x);
         let load = self.static_loads.wheel_n[i];
+        // The tabulated model starts at its own self-propelled point (Newton on its table).
+        if self.dynamics.contact_model == ContactModel::Tabulated {
+            let guess = contact::static_contact_angle(soil, &wheel, load)?;
+            let table = ContactTable::shared(soil, &wheel);
+            if let Some((_, s, f)) = table.self_propelled(load, guess, -0.5, 0.95) {
+                if s < 0.95 {
+                    return Ok((s, f.forces.torque_nm));
+                }
+            }
+        }
         let pull = |s: f64| contact::rigid_equilibrium(soil, &wheel, load, s).map(|e| e.forces);
         let hi = 0.95;
         if pull(hi)?.drawbar_pull_n <= 0.0 {
