@@ -75,34 +75,43 @@ fn bench(c: &mut Criterion) {
     });
     g.finish();
 
-    // Same-run ratios.
+    // Same-run ratios: each repetition times the baseline right before the steps, and the
+    // median of the per-repetition ratios is reported (robust to a machine whose load
+    // changes between the two).
     let mut base = baseline();
-    let n_base = 20_000;
-    let t_base = median(15, || {
-        for _ in 0..n_base {
-            black_box(base());
-        }
-    }) / n_base as f64;
-    println!(
-        "\nbaseline: one rigid force evaluation {:.3} µs",
-        t_base * 1e6
-    );
+    let n_base = 5_000;
     for (terrain, start) in cases {
         for model in [ContactModel::Exact, ContactModel::Tabulated] {
             let p0 = plant(terrain, start, DT, model);
             // Warm the shared contact table as a long run would have it.
             run(&mut p0.clone(), 10.0, None).expect("run");
-            let t = median(9, || {
-                let mut p = p0.clone();
-                for _ in 0..STEPS {
-                    black_box(p.step().expect("step"));
-                }
-            }) / STEPS as f64;
+            let (mut ratios, mut steps, mut bases) = (vec![], vec![], vec![]);
+            for _ in 0..15 {
+                let tb = median(1, || {
+                    for _ in 0..n_base {
+                        black_box(base());
+                    }
+                }) / n_base as f64;
+                let ts = median(1, || {
+                    let mut p = p0.clone();
+                    for _ in 0..STEPS {
+                        black_box(p.step().expect("step"));
+                    }
+                }) / STEPS as f64;
+                ratios.push(ts / tb);
+                steps.push(ts);
+                bases.push(tb);
+            }
+            let m = |mut v: Vec<f64>| {
+                v.sort_by(f64::total_cmp);
+                v[v.len() / 2]
+            };
+            let (r, t, tb) = (m(ratios), m(steps), m(bases));
             println!(
-                "plant step {terrain:>9} {model:>9}: {:.3} µs = {:.2} rigid force evaluations \
-                 (real-time factor at {DT} s: {:.0}×)",
+                "plant step {terrain:>9} {model:>9}: {r:.2} rigid force evaluations \
+                 ({:.3} µs; baseline {:.3} µs; real-time factor at {DT} s: {:.0}×)",
                 t * 1e6,
-                t / t_base,
+                tb * 1e6,
                 DT / t
             );
         }

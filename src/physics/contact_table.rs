@@ -68,11 +68,19 @@ pub const SLIP_STEP: f64 = 0.01;
 const TILE: usize = 8;
 
 /// Tables kept in the shared cache (oldest dropped first). A table holds only the tiles its
-/// runs touched (≈ 2 KB each; a run on one terrain touches a few dozen).
-const CACHE_CAPACITY: usize = 32;
+/// runs touched: about 0.4 KB per cell, a few hundred cells for a run on flat ground or a
+/// slope, a few thousand over a high bump (≈ 2 MB).
+const CACHE_CAPACITY: usize = 16;
 
 /// One tile of grid nodes, each computed on first use.
 struct Tile([OnceLock<[f64; 3]>; TILE * TILE]);
+
+/// The 4 × 4 nodes around each cell of a tile (Fx, Fz, T), gathered on the cell's first use
+/// so that a look-up reads one contiguous block.
+struct CellTile([OnceLock<[[f64; 3]; 16]>; CELL_TILE * CELL_TILE]);
+
+/// Cells along each side of a tile of gathered stencils (≈ 6 KB each).
+const CELL_TILE: usize = 4;
 
 /// Identity of a table: the soil's model parameters and the wheel, bit for bit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -120,6 +128,8 @@ pub struct ContactTable {
     /// Tiles per row of the grid (along slip).
     tiles_per_row: usize,
     tiles: Box<[OnceLock<Box<Tile>>]>,
+    cells: Box<[OnceLock<Box<CellTile>>]>,
+    cell_tiles_per_row: usize,
 }
 
 impl std::fmt::Debug for ContactTable {
@@ -176,6 +186,10 @@ impl ContactTable {
             tiles: (0..n_entry.div_ceil(TILE) * tiles_per_row)
                 .map(|_| OnceLock::new())
                 .collect(),
+            cells: (0..n_entry.div_ceil(CELL_TILE) * n_slip.div_ceil(CELL_TILE))
+                .map(|_| OnceLock::new())
+                .collect(),
+            cell_tiles_per_row: n_slip.div_ceil(CELL_TILE),
         }
     }
 
@@ -269,6 +283,20 @@ impl ContactTable {
         }
     }
 
+    /// The 16 nodes (i − 1 … i + 2) × (j − 1 … j + 2) around cell (i, j), row by row.
+    fn stencil(&self, i: usize, j: usize) -> &[[f64; 3]; 16] {
+        let tile = self.cells[(i / CELL_TILE) * self.cell_tiles_per_row + j / CELL_TILE]
+            .get_or_init(|| Box::new(CellTile(std::array::from_fn(|_| OnceLock::new()))));
+        tile.0[(i % CELL_TILE) * CELL_TILE + j % CELL_TILE].get_or_init(|| {
+            std::array::from_fn(|k| {
+                self.node_ext(
+                    i as isize - 1 + (k / 4) as isize,
+                    j as isize - 1 + (k % 4) as isize,
+                )
+            })
+        })
+    }
+
     /// Fx, Fz, T at entry angle `entry_rad` and slip `slip` (both held inside the grid), with
     /// their slip derivative.
     pub fn forces(&self, entry_rad: f64, slip: f64) -> TabulatedForces {
@@ -283,18 +311,12 @@ impl ContactTable {
         let (j, u) = locate(slip, -SLIP_LIMIT, SLIP_STEP, self.n_slip);
         let (wt, dwt) = catmull_rom(t);
         let (ws, dws) = catmull_rom(u);
+        let stencil = self.stencil(i, j);
         let (mut f, mut d, mut dt) = ([0.0; 3], [0.0; 3], [0.0; 3]);
         for (a, (wa, dwa)) in wt.iter().zip(&dwt).enumerate() {
-            let ia = i as isize - 1 + a as isize;
-            let col = [
-                self.node_ext(ia, j as isize - 1),
-                self.node_ext(ia, j as isize),
-                self.node_ext(ia, j as isize + 1),
-                self.node_ext(ia, j as isize + 2),
-            ];
             let mut row = [0.0; 3];
             let mut drow = [0.0; 3];
-            for (b, v) in col.iter().enumerate() {
+            for (b, v) in stencil[4 * a..4 * a + 4].iter().enumerate() {
                 for k in 0..3 {
                     row[k] += ws[b] * v[k];
                     drow[k] += dws[b] * v[k];
