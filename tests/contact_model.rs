@@ -287,3 +287,31 @@ fn simulate_takes_the_contact_model_and_refuses_an_unknown_one() {
         "{err}"
     );
 }
+
+/// Every cell of the shipped table decided on demand (all cores, tabulated contact, runs
+/// that stop once settled) picks the shipped table's winner, or holds where it holds.
+#[test]
+fn on_demand_decisions_reproduce_every_shipped_choice() {
+    let shipped = Table::load(&Path::new(ROOT).join("config/lookup_table.yaml"), None)
+        .expect("shipped table");
+    let sim = PlantSimulator::on(shipped.rover.clone());
+    for cell in &shipped.cells {
+        let soil = shipped
+            .soils
+            .iter()
+            .find(|s| s.name == cell.soil)
+            .expect("cell soil");
+        let got = OnDemand::decide(
+            &sim,
+            &shipped.grid,
+            &shipped.candidates,
+            soil,
+            cell.terrain,
+            &|| false,
+        )
+        .expect("on-demand");
+        assert_eq!(got.winner, cell.winner, "{}", cell.key());
+        assert_eq!(got.beyond_reach, cell.beyond_reach, "{}", cell.key());
+        assert_eq!(got.least_bad, cell.least_bad, "{}", cell.key());
+    }
+}
