@@ -57,7 +57,9 @@ fn unmatched_soil_is_simulated_with_the_tables_run() {
     assert_eq!(sim["terrain_key"], "estimated:site_c/slope:10");
     assert!(sim["simulated_ms"].as_f64().unwrap() > 0.0);
     // The winner's expected metrics are those of a plain `simulate` run with the grid's run
-    // (config/table_grid.yaml: 10 s at 5 ms, 50 % duty, starting in motion).
+    // (config/table_grid.yaml: 10 s at 5 ms, 50 % duty, starting in motion) and the
+    // on-demand contact model; the on-demand run may stop once settled and complete its
+    // means from the last window (docs/contact_model.md), hence 0.5 %, not equality.
     let (r, b) = (
         sim["radius_m"].as_f64().unwrap(),
         sim["width_m"].as_f64().unwrap(),
@@ -68,7 +70,7 @@ fn unmatched_soil_is_simulated_with_the_tables_run() {
         .args(["simulate", "--soil", &file, "--terrain", "slope:10"])
         .args(["--radius", &r.to_string(), "--width", &b.to_string()])
         .args(["--pwm", "50", "--start", "moving", "--dt", "0.005"])
-        .args(["--duration", "10", "--json"])
+        .args(["--duration", "10", "--json", "--contact", "tabulated"])
         .output()
         .unwrap();
     assert!(out.status.success());
@@ -80,7 +82,7 @@ fn unmatched_soil_is_simulated_with_the_tables_run() {
         .map(|v| v.as_f64().unwrap().abs())
         .collect();
     let slip = slips.iter().sum::<f64>() / 3.0;
-    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+    let close = |a: f64, b: f64| (a - b).abs() <= 5e-3 * b.abs().max(1e-2);
     assert!(close(sim["expected_slip"].as_f64().unwrap(), slip));
     assert!(close(
         sim["expected_egp_pa"].as_f64().unwrap(),
