@@ -498,6 +498,7 @@ impl Dynamics {
         } else {
             0.0
         };
+        let rolling_angles = (mu > 0.0).then(|| ContactAngles::from_entry(soil, entry, slip));
         let table = match (self.contact_model, tables) {
             (ContactModel::Tabulated, Some(t)) if mu > 0.0 => t.get(soil, wheel),
             _ => None,
@@ -519,8 +520,7 @@ impl Dynamics {
                 cache.age += 1;
             }
             (f.forces, cache.d)
-        } else if mu > 0.0 {
-            let a = ContactAngles::from_entry(soil, entry, slip);
+        } else if let Some(a) = rolling_angles {
             let f0 = contact::rigid_forces(soil, wheel, a, slip);
             if cache.stale(slip, entry, wheel.radius_m) {
                 let h = if slip > 1.999 { -1e-4 } else { 1e-4 };
@@ -606,15 +606,11 @@ impl Dynamics {
             d_dw = [0.0; 3];
         }
         let f_world = t * ft + n * fnorm;
-        let angles = if mu > 0.0 {
-            ContactAngles::from_entry(soil, entry, slip)
-        } else {
-            ContactAngles {
-                entry_rad: entry,
-                exit_rad: -entry,
-                max_stress_rad: 0.0,
-            }
-        };
+        let angles = rolling_angles.unwrap_or(ContactAngles {
+            entry_rad: entry,
+            exit_rad: -entry,
+            max_stress_rad: 0.0,
+        });
         Ok((
             WheelContact {
                 in_contact: true,
@@ -680,7 +676,7 @@ impl Dynamics {
     /// One linearly implicit step of length `dt` at duties `duty` (percent). Returns the
     /// contacts evaluated at the start of the step. `cache` keeps each wheel's slip
     /// derivative between steps (it only shapes the implicit matrix, not the forces) and the
-    /// contact tables in use.
+    /// contact tables in use. Also returns the kinematics of the new state.
     pub fn step(
         &self,
         terrain: &Terrain,
@@ -689,7 +685,7 @@ impl Dynamics {
         s: &mut DynState,
         dt: f64,
         cache: &mut ContactCache,
-    ) -> Result<[WheelContact; 3]> {
+    ) -> Result<([WheelContact; 3], Kinematics)> {
         let k = self.kinematics(s);
         let ContactCache { jacobians, tables } = cache;
         tables.begin_step(wheel);
@@ -777,7 +773,7 @@ impl Dynamics {
             let relax = dt * v_t.abs() / jacs[i].patch_m.max(1e-6);
             s.shear_m[i] = (s.shear_m[i] + dt * w) / (1.0 + relax);
         }
-        Ok(contacts)
+        Ok((contacts, k1))
     }
 
     /// Assembles and solves (M − dt·∂f/∂u) Δu = dt·f for the velocity increment.

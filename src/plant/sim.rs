@@ -243,7 +243,7 @@ impl Plant {
                 plant.state.omega[i] = v / (wheel.radius_m * (1.0 - s));
             }
         }
-        plant.out = plant.observe(&plant.contacts()?);
+        plant.out = plant.observe(&plant.contacts()?, &plant.kin());
         Ok(plant)
     }
 
@@ -509,7 +509,7 @@ impl Plant {
     /// Advances one step; a diverging step is an error naming the time and cause.
     pub fn step(&mut self) -> Result<&PlantState> {
         let wheel = self.wheel();
-        let contacts = self
+        let (contacts, k) = self
             .dynamics
             .step(
                 &self.terrain,
@@ -521,7 +521,7 @@ impl Plant {
             )
             .map_err(|e| self.diverged(&e.to_string()))?;
         self.actuator.step(self.dt);
-        let obs = self.observe(&contacts);
+        let obs = self.observe(&contacts, &k);
         self.steps += 1;
         self.time = self.steps as f64 * self.dt;
         self.accumulate(&obs);
@@ -556,8 +556,8 @@ impl Plant {
         Ok(())
     }
 
-    fn observe(&self, contacts: &[WheelContact; 3]) -> PlantState {
-        let k = self.kin();
+    /// Outputs of the current state; `k` its kinematics.
+    fn observe(&self, contacts: &[WheelContact; 3], k: &super::dynamics::Kinematics) -> PlantState {
         let wheel = self.wheel();
         let mut wheels = [empty_wheel(); 3];
         let mut power = 0.0;
@@ -566,7 +566,7 @@ impl Plant {
             let motor = self
                 .dynamics
                 .motor
-                .output(self.duty[i], self.dynamics.motor_speed(&k, &self.state, i));
+                .output(self.duty[i], self.dynamics.motor_speed(k, &self.state, i));
             power += motor.power_w;
             wheels[i] = WheelState {
                 centre_m: v2(k.wheel[i]),
