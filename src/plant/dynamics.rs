@@ -12,6 +12,7 @@
 //! four; the appendix code's sign and inertia slips are not carried over.
 
 use std::ops::AddAssign;
+use std::sync::Arc;
 
 use nalgebra::{Rotation2, SMatrix, SVector, Vector2};
 use serde::Serialize;
@@ -20,7 +21,8 @@ use super::geometry::MassModel;
 use super::terrain::Terrain;
 use crate::error::{Error, Result};
 use crate::physics::contact::{self, ContactAngles, Wheel, WheelForces};
-use crate::physics::{Motor, MotorLaw};
+use crate::physics::contact_table::{ContactModel, ContactTable, TableKey};
+use crate::physics::{Motor, MotorLaw, Soil};
 
 /// Rocker+chassis and bogie indices.
 pub const ROCKER_CHASSIS: usize = 0;
@@ -198,6 +200,53 @@ impl SlipJacobian {
     }
 }
 
+/// The contact tables a plant uses (tabulated model): one per soil for the current wheel.
+/// A table is consulted only while the wheel keeps its shape from one step to the next;
+/// while it reshapes, every step takes the quadrature (a table per passing radius would cost
+/// more than it saves).
+#[derive(Debug, Clone, Default)]
+pub struct TableSet {
+    last_wheel: Option<Wheel>,
+    stable: bool,
+    tables: Vec<Arc<ContactTable>>,
+}
+
+impl TableSet {
+    /// Called once per step with the step's wheel.
+    fn begin_step(&mut self, wheel: &Wheel) {
+        self.stable = self.last_wheel == Some(*wheel);
+        if !self.stable {
+            self.tables.clear();
+        }
+        self.last_wheel = Some(*wheel);
+    }
+
+    /// The table of `soil` for `wheel`, if the wheel held its shape since the last step.
+    fn get(&mut self, soil: &Soil, wheel: &Wheel) -> Option<&ContactTable> {
+        if !self.stable {
+            return None;
+        }
+        let key = TableKey::new(soil, wheel);
+        let at = match self.tables.iter().position(|t| t.key() == key) {
+            Some(i) => i,
+            None => {
+                self.tables.push(ContactTable::shared(soil, wheel));
+                self.tables.len() - 1
+            }
+        };
+        self.tables.get(at).map(|t| t.as_ref())
+    }
+}
+
+/// Contact-model state a plant carries between steps.
+#[derive(Debug, Clone, Default)]
+pub struct ContactCache {
+    /// Each wheel's lagged slip derivative (quadrature).
+    pub jacobians: [SlipJacobian; 3],
+    /// Tables in use (tabulated model).
+    pub tables: TableSet,
+}
+
 /// Constant model data.
 #[derive(Debug, Clone)]
 pub struct Dynamics {
@@ -213,6 +262,8 @@ pub struct Dynamics {
     pub joints: JointLimits,
     /// Settling before t = 0: rest regime only (no rolling shear).
     pub settling: bool,
+    /// Rolling-contact model: quadrature or table.
+    pub contact_model: ContactModel,
 }
 
 /// Kinematic snapshot: world positions and velocities of the points that matter.
@@ -322,6 +373,7 @@ impl Dynamics {
             motor,
             joints,
             settling: false,
+            contact_model: ContactModel::Exact,
         }
     }
 
@@ -379,6 +431,7 @@ impl Dynamics {
         shear_m: f64,
         dt: f64,
         cache: &mut SlipJacobian,
+        tables: Option<&mut TableSet>,
     ) -> Result<(WheelContact, ContactJac)> {
         let r = wheel.radius_m;
         let g = terrain.closest(centre, r * 1.05);
@@ -445,8 +498,29 @@ impl Dynamics {
         } else {
             0.0
         };
-        let (roll, droll_ds) = if mu > 0.0 {
-            let a = ContactAngles::from_entry(soil, entry, slip);
+        let rolling_angles = (mu > 0.0).then(|| ContactAngles::from_entry(soil, entry, slip));
+        let table = match (self.contact_model, tables) {
+            (ContactModel::Tabulated, Some(t)) if mu > 0.0 => t.get(soil, wheel),
+            _ => None,
+        };
+        let (roll, droll_ds) = if let Some(table) = table {
+            // The table's own slip derivative, lagged as the quadrature's is: the two models
+            // then take the same implicit step and differ only in their forces.
+            let f = table.forces(entry, slip);
+            if cache.stale(slip, entry, wheel.radius_m) {
+                *cache = SlipJacobian {
+                    slip,
+                    entry,
+                    radius: wheel.radius_m,
+                    d: f.d_ds,
+                    age: 0,
+                    valid: true,
+                };
+            } else {
+                cache.age += 1;
+            }
+            (f.forces, cache.d)
+        } else if let Some(a) = rolling_angles {
             let f0 = contact::rigid_forces(soil, wheel, a, slip);
             if cache.stale(slip, entry, wheel.radius_m) {
                 let h = if slip > 1.999 { -1e-4 } else { 1e-4 };
@@ -481,8 +555,13 @@ impl Dynamics {
         // implicit in the step (j_next = j + dt·w), so its force is taken at j + dt·w.
         let patch = 2.0 * r * entry;
         let w_slip = rim - v_t;
-        let rest_cap = soil.cohesion_pa * wheel.width_m * patch
-            + fn_elastic.max(0.0) * soil.friction_angle_rad().tan();
+        // (Only a wheel near rest uses it.)
+        let rest_cap = if mu < 1.0 {
+            soil.cohesion_pa * wheel.width_m * patch
+                + fn_elastic.max(0.0) * soil.friction_angle_rad().tan()
+        } else {
+            0.0
+        };
         let (f_rest, df_rest_dw) = if mu < 1.0 && !clamped {
             let cap = rest_cap;
             let k0 = soil.shear_modulus_m;
@@ -527,15 +606,11 @@ impl Dynamics {
             d_dw = [0.0; 3];
         }
         let f_world = t * ft + n * fnorm;
-        let angles = if mu > 0.0 {
-            ContactAngles::from_entry(soil, entry, slip)
-        } else {
-            ContactAngles {
-                entry_rad: entry,
-                exit_rad: -entry,
-                max_stress_rad: 0.0,
-            }
-        };
+        let angles = rolling_angles.unwrap_or(ContactAngles {
+            entry_rad: entry,
+            exit_rad: -entry,
+            max_stress_rad: 0.0,
+        });
         Ok((
             WheelContact {
                 in_contact: true,
@@ -586,6 +661,7 @@ impl Dynamics {
                     s.shear_m[i],
                     dt,
                     &mut scratch,
+                    None,
                 )?
                 .0;
         }
@@ -599,7 +675,8 @@ impl Dynamics {
 
     /// One linearly implicit step of length `dt` at duties `duty` (percent). Returns the
     /// contacts evaluated at the start of the step. `cache` keeps each wheel's slip
-    /// derivative between steps (it only shapes the implicit matrix, not the forces).
+    /// derivative between steps (it only shapes the implicit matrix, not the forces) and the
+    /// contact tables in use. Also returns the kinematics of the new state.
     pub fn step(
         &self,
         terrain: &Terrain,
@@ -607,9 +684,11 @@ impl Dynamics {
         duty: [f64; 3],
         s: &mut DynState,
         dt: f64,
-        cache: &mut [SlipJacobian; 3],
-    ) -> Result<[WheelContact; 3]> {
+        cache: &mut ContactCache,
+    ) -> Result<([WheelContact; 3], Kinematics)> {
         let k = self.kinematics(s);
+        let ContactCache { jacobians, tables } = cache;
+        tables.begin_step(wheel);
         let mut contacts = [WheelContact::NONE; 3];
         let mut jacs = [ContactJac::default(); 3];
         for i in 0..3 {
@@ -621,7 +700,8 @@ impl Dynamics {
                 s.omega[i],
                 s.shear_m[i],
                 dt,
-                &mut cache[i],
+                &mut jacobians[i],
+                Some(tables),
             )?;
             contacts[i] = c;
             jacs[i] = cj;
@@ -693,7 +773,7 @@ impl Dynamics {
             let relax = dt * v_t.abs() / jacs[i].patch_m.max(1e-6);
             s.shear_m[i] = (s.shear_m[i] + dt * w) / (1.0 + relax);
         }
-        Ok(contacts)
+        Ok((contacts, k1))
     }
 
     /// Assembles and solves (M − dt·∂f/∂u) Δu = dt·f for the velocity increment.

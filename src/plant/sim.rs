@@ -6,12 +6,13 @@ use serde::Serialize;
 
 use super::actuator::{Actuator, ActuatorStatus};
 use super::config::RoverConfig;
-use super::dynamics::{DynState, Dynamics, SlipJacobian, WheelContact};
+use super::dynamics::{ContactCache, DynState, Dynamics, WheelContact};
 use super::geometry::{self, MassModel, StaticLoads};
 use super::metrics::StuckDetector;
 use super::terrain::Terrain;
 use crate::error::{in_range, positive, Error, Result};
 use crate::physics::contact::{self, ContactAngles, Wheel};
+use crate::physics::contact_table::{ContactModel, ContactTable};
 use crate::physics::motor::MotorOutput;
 use crate::physics::Motor;
 
@@ -152,7 +153,7 @@ pub struct Plant {
     out: PlantState,
     acc: Accum,
     static_loads: StaticLoads,
-    jacobians: [SlipJacobian; 3],
+    jacobians: ContactCache,
 }
 
 fn v2(p: Vector2<f64>) -> [f64; 2] {
@@ -163,6 +164,18 @@ impl Plant {
     /// Builds the plant in static equilibrium (static loads 4.52–4.57, static sinkage 4.5),
     /// validating every input before anything runs.
     pub fn new(config: RoverConfig, terrain: Terrain, setup: Setup) -> Result<Plant> {
+        Plant::with_contact(config, terrain, setup, ContactModel::Exact)
+    }
+
+    /// As [`Plant::new`], with the rolling contact evaluated by `contact` (the quadrature of
+    /// 4.12–4.14, or its table; docs/contact_model.md). The initial equilibrium and the
+    /// static patch always take the quadrature.
+    pub fn with_contact(
+        config: RoverConfig,
+        terrain: Terrain,
+        setup: Setup,
+        contact: ContactModel,
+    ) -> Result<Plant> {
         config.validate()?;
         let actuator = Actuator::new(config.actuator.clone(), setup.radius_m)?;
         let width_override = match setup.width_m {
@@ -188,6 +201,8 @@ impl Plant {
             config.motor.clone(),
             config.joints.clone(),
         );
+        let mut dynamics = dynamics;
+        dynamics.contact_model = contact;
         let wheel = Wheel::new(setup.radius_m, width_override.unwrap_or(actuator.width_m()))?;
         let (state, loads) =
             static_pose(&dynamics, &mass_model, &terrain, &wheel).map_err(|e| {
@@ -212,7 +227,7 @@ impl Plant {
             out: empty_state(),
             acc: Accum::default(),
             static_loads: loads,
-            jacobians: [SlipJacobian::default(); 3],
+            jacobians: ContactCache::default(),
         };
         plant.check_step()?;
         plant.settle()?;
@@ -228,7 +243,7 @@ impl Plant {
                 plant.state.omega[i] = v / (wheel.radius_m * (1.0 - s));
             }
         }
-        plant.out = plant.observe(&plant.contacts()?);
+        plant.out = plant.observe(&plant.contacts()?, &plant.kin());
         Ok(plant)
     }
 
@@ -290,7 +305,7 @@ impl Plant {
         settled?;
         self.state.qd = [0.0; 4];
         self.state.omega = [0.0; 3];
-        self.jacobians = [SlipJacobian::default(); 3];
+        self.jacobians = ContactCache::default();
         self.x0 = self.state.q[0];
         Ok(())
     }
@@ -374,6 +389,16 @@ impl Plant {
         let wheel = self.wheel();
         let soil = self.terrain.soil_at(self.kin().wheel[i].x);
         let load = self.static_loads.wheel_n[i];
+        // The tabulated model starts at its own self-propelled point (Newton on its table).
+        if self.dynamics.contact_model == ContactModel::Tabulated {
+            let guess = contact::static_contact_angle(soil, &wheel, load)?;
+            let table = ContactTable::shared(soil, &wheel);
+            if let Some((_, s, f)) = table.self_propelled(load, guess, -0.5, 0.95) {
+                if s < 0.95 {
+                    return Ok((s, f.forces.torque_nm));
+                }
+            }
+        }
         let pull = |s: f64| contact::rigid_equilibrium(soil, &wheel, load, s).map(|e| e.forces);
         let hi = 0.95;
         if pull(hi)?.drawbar_pull_n <= 0.0 {
@@ -463,6 +488,11 @@ impl Plant {
         self.static_loads
     }
 
+    /// The rolling-contact model in use.
+    pub fn contact_model(&self) -> ContactModel {
+        self.dynamics.contact_model
+    }
+
     pub fn dt_s(&self) -> f64 {
         self.dt
     }
@@ -479,7 +509,7 @@ impl Plant {
     /// Advances one step; a diverging step is an error naming the time and cause.
     pub fn step(&mut self) -> Result<&PlantState> {
         let wheel = self.wheel();
-        let contacts = self
+        let (contacts, k) = self
             .dynamics
             .step(
                 &self.terrain,
@@ -491,7 +521,7 @@ impl Plant {
             )
             .map_err(|e| self.diverged(&e.to_string()))?;
         self.actuator.step(self.dt);
-        let obs = self.observe(&contacts);
+        let obs = self.observe(&contacts, &k);
         self.steps += 1;
         self.time = self.steps as f64 * self.dt;
         self.accumulate(&obs);
@@ -526,8 +556,8 @@ impl Plant {
         Ok(())
     }
 
-    fn observe(&self, contacts: &[WheelContact; 3]) -> PlantState {
-        let k = self.kin();
+    /// Outputs of the current state; `k` its kinematics.
+    fn observe(&self, contacts: &[WheelContact; 3], k: &super::dynamics::Kinematics) -> PlantState {
         let wheel = self.wheel();
         let mut wheels = [empty_wheel(); 3];
         let mut power = 0.0;
@@ -536,7 +566,7 @@ impl Plant {
             let motor = self
                 .dynamics
                 .motor
-                .output(self.duty[i], self.dynamics.motor_speed(&k, &self.state, i));
+                .output(self.duty[i], self.dynamics.motor_speed(k, &self.state, i));
             power += motor.power_w;
             wheels[i] = WheelState {
                 centre_m: v2(k.wheel[i]),
