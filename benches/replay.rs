@@ -8,8 +8,11 @@
 //! decoding and validating it as the replay does, without controller or plant (its real-time
 //! factor and its share of the replay's wall time).
 //!
+//! A folder of 8 bags (2 minutes each) is replayed by the release binary with `--jobs 1` and
+//! `--jobs 2` (whole processes, best of three): the speed-up of the folder's parallel replay.
+//!
 //! `cargo bench --bench replay` (`-- --quick`: the 10-minute bag only; `-- --minutes N`: also
-//! an N-minute bag).
+//! an N-minute bag; `-- --folder-only`: only the folder speed-up).
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -122,6 +125,7 @@ fn child(bag: &Path, out: &Path, dt: f64) {
             plant_state_hz: 10.0,
             use_recorded_wheel_state: false,
             initial_radius_m: 0.15,
+            contact: wheel_reconfig::physics::ContactModel::Tabulated,
         },
         topics: Topics::default(),
         start_s: None,
@@ -161,6 +165,44 @@ fn spawn(bag: &Path, out: &Path, dt: f64) -> serde_json::Value {
     serde_json::from_slice(&o.stdout).expect("json")
 }
 
+/// Best-of-three wall seconds of `replay FOLDER --jobs N` by the release binary.
+fn folder_wall(folder: &Path, jobs: usize) -> f64 {
+    let exe = env!("CARGO_BIN_EXE_wheel-reconfig");
+    (0..3)
+        .map(|_| {
+            let start = Instant::now();
+            let o = std::process::Command::new(exe)
+                .arg("replay")
+                .arg(folder)
+                .args(["--jobs", &jobs.to_string()])
+                .output()
+                .expect("replay");
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            start.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// 8 bags of 2 minutes in one folder, replayed on 1 and on 2 cores.
+fn folder_speedup(dir: &Path) {
+    let folder = dir.join("folder8");
+    std::fs::create_dir_all(&folder).expect("dir");
+    for i in 0..8 {
+        let bag = folder.join(format!("bag_{i}.mcap"));
+        if !bag.exists() {
+            generate(&bag, 2);
+        }
+    }
+    let one = folder_wall(&folder, 1);
+    let two = folder_wall(&folder, 2);
+    println!(
+        "folder of 8 bags x 2 min: --jobs 1 {one:.2} s, --jobs 2 {two:.2} s: {:.2}x faster on 2 cores \
+         ({} cores available)",
+        one / two,
+        std::thread::available_parallelism().map_or(0, |n| n.get())
+    );
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     if args.get(1).map(String::as_str) == Some("--child") {
@@ -171,6 +213,10 @@ fn main() {
     let quick = args.iter().any(|a| a == "--quick");
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/bench-replay");
     std::fs::create_dir_all(&dir).expect("dir");
+    if args.iter().any(|a| a == "--folder-only") {
+        folder_speedup(&dir);
+        return;
+    }
     // `-- --minutes N` adds a bag of N minutes (memory growth check).
     let extra: Option<u64> = args
         .iter()
@@ -215,4 +261,5 @@ fn main() {
             100.0 * (a - b) / b
         );
     }
+    folder_speedup(&dir);
 }

@@ -110,6 +110,7 @@ fn reordered_names_give_the_same_wheels_in_the_replay() {
             plant_state_hz: 10.0,
             use_recorded_wheel_state: false,
             initial_radius_m: 0.15,
+            contact: wheel_reconfig::physics::ContactModel::Tabulated,
         },
         topics: Topics::default(),
         start_s: None,
@@ -236,6 +237,7 @@ fn names_without_a_position_are_refused_naming_the_field_in_both() {
         plant_state_hz: 10.0,
         use_recorded_wheel_state: false,
         initial_radius_m: 0.15,
+        contact: wheel_reconfig::physics::ContactModel::Tabulated,
     };
     let e = rc.validate().unwrap_err().to_string();
     assert!(e.contains("wheel_names[0]") && e.contains("'w1'"), "{e}");

@@ -19,6 +19,10 @@ pub struct Args {
     /// Plant step, s.
     #[arg(long, default_value_t = 0.002)]
     pub dt: f64,
+    /// Rolling contact: exact (the quadrature; plenty of real-time margin at --rate 1) or
+    /// tabulated (its interpolated table, ≈ 3× faster, for high --rate); docs/contact_model.md.
+    #[arg(long, default_value = "exact")]
+    pub contact: crate::physics::ContactModel,
     /// Initial wheel radius, m.
     #[arg(long, default_value_t = 0.15)]
     pub radius: f64,
@@ -85,6 +89,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     cfg.rover = args.rover.clone();
     cfg.rate = args.rate;
     cfg.dt_s = args.dt;
+    cfg.contact = args.contact;
     cfg.radius_m = args.radius;
     cfg.label_noise = args.label_noise;
     cfg.seed = args.seed;

@@ -77,6 +77,11 @@ pub struct Args {
     /// The default (kept for old command lines): the controller sees the simulated plant.
     #[arg(long, hide = true, conflicts_with = "recorded_wheel_state")]
     pub simulated_wheel_state: bool,
+    /// Rolling contact of the replayed plant: tabulated (the quadrature's interpolated
+    /// table, ≈ 3× faster, run metrics within 0.5 %) or exact (the quadrature itself);
+    /// docs/contact_model.md.
+    #[arg(long, default_value = "tabulated")]
+    pub contact: crate::physics::ContactModel,
     /// Wheel radius at the start when the bag has no wheel_state, m (default: the rover's
     /// design radius, 0.15 m for the shipped rover).
     #[arg(long)]
@@ -182,6 +187,7 @@ pub fn run(a: &Args) -> anyhow::Result<()> {
             plant_state_hz: a.plant_state_hz,
             use_recorded_wheel_state: a.recorded_wheel_state,
             initial_radius_m,
+            contact: a.contact,
         },
         topics,
         start_s: a.start,

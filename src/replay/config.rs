@@ -2,6 +2,7 @@
 
 use crate::control::ControllerParams;
 use crate::error::{in_range, Result};
+use crate::physics::ContactModel;
 use crate::plant::io::WheelMap;
 use crate::plant::RoverConfig;
 
@@ -29,6 +30,8 @@ pub struct ReplayConfig {
     pub use_recorded_wheel_state: bool,
     /// Wheel radius at the start when no wheel_state is recorded, m.
     pub initial_radius_m: f64,
+    /// Rolling contact of the replayed plant (docs/contact_model.md).
+    pub contact: ContactModel,
 }
 
 impl ReplayConfig {

@@ -496,7 +496,12 @@ impl Engine {
             start: Start::Rest,
             drive: Drive::Duty(0.0),
         };
-        let plant = Plant::new(self.cfg.rover.clone(), ground.terrain()?, setup)?;
+        let plant = Plant::with_contact(
+            self.cfg.rover.clone(),
+            ground.terrain()?,
+            setup,
+            self.cfg.contact,
+        )?;
         self.cg_y0 = Some(plant.state().cg_m[1]);
         self.plant = Some(plant);
         self.ground = Some(ground);

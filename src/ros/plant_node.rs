@@ -24,7 +24,7 @@ use crate::msgs::{
     Clock, Header, PwmSetpoint, RosMessage, TerrainClass, Time, Validate, WheelReconfig,
     WheelState, DEFAULT_WHEEL_NAMES,
 };
-use crate::physics::Soil;
+use crate::physics::{ContactModel, Soil};
 use crate::plant::io::WheelMap;
 use crate::plant::terrain::CourseSpec;
 use crate::plant::{ActuatorStatus, Drive, Plant, RoverConfig, Setup, Start, Terrain};
@@ -50,6 +50,8 @@ pub struct PlantNodeConfig {
     /// Simulated seconds per wall second.
     pub rate: f64,
     pub dt_s: f64,
+    /// Rolling contact (docs/contact_model.md).
+    pub contact: ContactModel,
     /// Initial wheel radius, m.
     pub radius_m: f64,
     /// Probability of a wrong soil label per `terrain_class` message.
@@ -121,6 +123,7 @@ impl PlantNodeConfig {
             rover: None,
             rate: 1.0,
             dt_s: 0.002,
+            contact: ContactModel::Exact,
             radius_m: 0.15,
             label_noise: 0.0,
             seed: 1,
@@ -285,7 +288,7 @@ impl HilPlant {
             start: Start::Rest,
             drive: Drive::Duty(0.0),
         };
-        let plant = Plant::new(rover, terrain, setup)?;
+        let plant = Plant::with_contact(rover, terrain, setup, cfg.contact)?;
         let labels = Soil::builtin_names()
             .into_iter()
             .map(str::to_string)
