@@ -420,27 +420,34 @@ impl Terrain {
                 normal: Vector2::new(0.0, 1.0),
             }
         };
-        let mut best = flat(centre.x);
-        best.distance_m = f64::INFINITY;
+        // The nearest segment by squared distance; only the winner pays for the root and
+        // its normal.
+        let mut nearest: Option<(f64, Vector2<f64>, Vector2<f64>)> = None;
         if let Some(window) = self.pts.get(lo..hi) {
             for w in window.windows(2) {
                 let (a, b) = (w[0], w[1]);
                 let ab = b - a;
                 let t = ((centre - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
                 let p = a + ab * t;
-                let d = (centre - p).norm();
-                if d < best.distance_m.abs() {
-                    let up = Vector2::new(-ab.y, ab.x).normalize();
-                    let normal = if d > 1e-12 { (centre - p) / d } else { up };
-                    // A centre below the ground: keep the signed distance negative.
-                    let below = (centre - p).dot(&up) < 0.0;
-                    best = GroundContact {
-                        point: p,
-                        distance_m: if below { -d } else { d },
-                        normal: if below { up } else { normal },
-                    };
+                let d2 = (centre - p).norm_squared();
+                if d2 < nearest.map_or(f64::INFINITY, |(best, _, _)| best) {
+                    nearest = Some((d2, p, ab));
                 }
             }
+        }
+        let mut best = flat(centre.x);
+        best.distance_m = f64::INFINITY;
+        if let Some((d2, p, ab)) = nearest {
+            let d = d2.sqrt();
+            let up = Vector2::new(-ab.y, ab.x).normalize();
+            let normal = if d > 1e-12 { (centre - p) / d } else { up };
+            // A centre below the ground: keep the signed distance negative.
+            let below = (centre - p).dot(&up) < 0.0;
+            best = GroundContact {
+                point: p,
+                distance_m: if below { -d } else { d },
+                normal: if below { up } else { normal },
+            };
         }
         if !best.distance_m.is_finite() {
             best = flat(centre.x);
