@@ -659,13 +659,34 @@ fn bags_in_folder(path: &Path) -> anyhow::Result<Option<Vec<PathBuf>>> {
             loose.push(p);
         }
     }
-    if bags.is_empty() {
-        // Only .mcap files: one rosbag2 bag split into files.
+    if bags.is_empty() && is_split_without_metadata(path, &loose) {
+        // Only `<folder>_<N>.mcap` files: one rosbag2 bag split into files whose
+        // metadata.yaml is missing (e.g. a killed recorder).
         return Ok(None);
     }
     bags.extend(loose);
     bags.sort();
     Ok(Some(bags))
+}
+
+/// Whether `files` are the pieces of one split rosbag2 bag named after `folder`
+/// (`<folder>_0.mcap`, `<folder>_1.mcap`, …, as rosbag2 names them); any other set of
+/// loose `.mcap` files is a folder of separate bags.
+fn is_split_without_metadata(folder: &Path, files: &[PathBuf]) -> bool {
+    let Some(stem) = crate::fsio::resolve(folder)
+        .file_name()
+        .and_then(|n| n.to_str())
+        .map(|n| format!("{n}_"))
+    else {
+        return false;
+    };
+    files.len() <= 1
+        || files.iter().all(|f| {
+            f.file_stem()
+                .and_then(|s| s.to_str())
+                .and_then(|s| s.strip_prefix(stem.as_str()))
+                .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+        })
 }
 
 fn print_report(r: &ReplayReport) {
