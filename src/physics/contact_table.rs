@@ -92,17 +92,7 @@ pub struct TableKey {
 impl TableKey {
     pub fn new(soil: &Soil, wheel: &Wheel) -> TableKey {
         TableKey {
-            soil: [
-                soil.n.to_bits(),
-                soil.kc.to_bits(),
-                soil.kphi.to_bits(),
-                soil.cohesion_pa.to_bits(),
-                soil.friction_angle_deg.to_bits(),
-                soil.shear_modulus_m.to_bits(),
-                soil.a0.to_bits(),
-                soil.a1.to_bits(),
-                soil.lambda.to_bits(),
-            ],
+            soil: soil.contact_bits(),
             wheel: [wheel.radius_m.to_bits(), wheel.width_m.to_bits()],
         }
     }

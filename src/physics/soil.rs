@@ -89,6 +89,23 @@ pub struct SoilEstimate {
 }
 
 impl Soil {
+    /// The bits of every parameter the rolling contact (4.2–4.14) depends on: the key of
+    /// caches of contact tables and of on-demand simulations (two soils equal here give
+    /// the same wheel forces).
+    pub fn contact_bits(&self) -> [u64; 9] {
+        [
+            self.n.to_bits(),
+            self.kc.to_bits(),
+            self.kphi.to_bits(),
+            self.cohesion_pa.to_bits(),
+            self.friction_angle_deg.to_bits(),
+            self.shear_modulus_m.to_bits(),
+            self.a0.to_bits(),
+            self.a1.to_bits(),
+            self.lambda.to_bits(),
+        ]
+    }
+
     /// The soil an estimate stands for, named `estimated:LABEL` (`estimated:unknown`
     /// without a label), with the crate's defaults for what an estimate does not carry
     /// (θm of 4.10: a0 = 0.4, a1 = 0.1; λ of 4.8: 1; no Reece kpc/kpγ). The one rule for

@@ -16,7 +16,7 @@ use crate::physics::Soil;
 /// and 5 mm of obstacle height, so estimates that differ by noise share a result.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct OnDemandKey {
-    soil: [u64; 6],
+    soil: [u64; 9],
     slope_half_deg: i64,
     obstacle_5mm: i64,
 }
@@ -29,14 +29,7 @@ impl OnDemandKey {
             TerrainKind::Obstacle { height_m } => (0.0, height_m),
         };
         OnDemandKey {
-            soil: [
-                soil.n.to_bits(),
-                soil.kc.to_bits(),
-                soil.kphi.to_bits(),
-                soil.cohesion_pa.to_bits(),
-                soil.friction_angle_deg.to_bits(),
-                soil.shear_modulus_m.to_bits(),
-            ],
+            soil: soil.contact_bits(),
             slope_half_deg: (slope * 2.0).round() as i64,
             obstacle_5mm: (obstacle / 0.005).round() as i64,
         }
@@ -137,5 +130,28 @@ impl OnDemand {
             .map(|c| sim.simulate(soil, terrain, *c, &grid.run, cancel))
             .collect::<Result<_>>()?;
         Cell::new(&soil.name, terrain, metrics, grid, candidates)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Soils that differ only where the rolling contact still differs (θm's a0, a1 of 4.10,
+    /// λ of 4.8) give other wheel forces, so they must not share an on-demand result.
+    #[test]
+    fn soils_apart_in_any_contact_parameter_have_their_own_key() {
+        let base = Soil::builtin("dry_sand").unwrap();
+        let key = |s: &Soil| OnDemandKey::new(s, TerrainKind::Flat);
+        for change in [
+            |s: &mut Soil| s.a0 += 0.05,
+            |s: &mut Soil| s.a1 += 0.05,
+            |s: &mut Soil| s.lambda = 0.5,
+        ] {
+            let mut other = base.clone();
+            change(&mut other);
+            assert_ne!(key(&base), key(&other));
+        }
+        assert_eq!(key(&base), key(&base.clone()));
     }
 }
