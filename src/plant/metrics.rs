@@ -8,7 +8,7 @@
 
 use std::collections::VecDeque;
 
-use super::sim::WheelState;
+use super::state::WheelState;
 
 /// Slip at or above which a wheel counts as spinning in place.
 pub const STUCK_SLIP: f64 = 0.9;

@@ -10,6 +10,7 @@ pub mod geometry;
 pub mod io;
 mod metrics;
 mod sim;
+mod state;
 pub mod terrain;
 
 pub use actuator::{Actuator, ActuatorConfig, ActuatorStatus};
@@ -19,5 +20,6 @@ pub use dynamics::{
 };
 pub use geometry::{Geometry, MassModel, Masses, StaticLoads};
 pub use metrics::{StuckDetector, STUCK_PROGRESS_M, STUCK_SLIP, STUCK_WINDOW_S};
-pub use sim::{run, Drive, Plant, PlantState, RunMetrics, RunResult, Setup, Start, WheelState};
+pub use sim::{run, Drive, Plant, RunMetrics, RunResult, Setup, Start};
+pub use state::{PlantState, WheelState};
 pub use terrain::Terrain;
