@@ -317,3 +317,29 @@ fn our_version_9_folder_is_read_by_rosbags() {
     assert_eq!(ours.metadata().unwrap().version, 9);
     assert_eq!(ours.metadata().unwrap().topics.len(), 2);
 }
+
+#[test]
+fn a_folder_of_loose_db3_and_mcap_files_replays_each_as_a_bag() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = rosbags_bag(dir.path(), "db", "sqlite3", &[]);
+    let archive = dir.path().join("archive");
+    std::fs::create_dir(&archive).unwrap();
+    std::fs::copy(db.join("db.db3"), archive.join("run_a.db3")).unwrap();
+    std::fs::copy(
+        Path::new(ROOT).join("bags/dry_sand_slope.mcap"),
+        archive.join("run_b.mcap"),
+    )
+    .unwrap();
+    let out = Command::cargo_bin("wheel-reconfig")
+        .unwrap()
+        .current_dir(ROOT)
+        .args(["replay", archive.to_str().unwrap(), "--json", "--jobs", "1"])
+        .output()
+        .unwrap();
+    let v: Value = cli_support::json_stdout(&out, "replay DIR --json");
+    assert_eq!(v["bags"], 2, "{v}");
+    let reports = v["reports"].as_array().unwrap();
+    // The rosbags-written sqlite3 bag's 120 terrain messages, then the sample bag's.
+    assert_eq!(reports[0]["terrain_messages"], 120, "{v}");
+    assert!(reports[1]["bag"].as_str().unwrap().ends_with("run_b.mcap"));
+}

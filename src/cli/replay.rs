@@ -647,15 +647,12 @@ fn bags_in_folder(path: &Path) -> anyhow::Result<Option<Vec<PathBuf>>> {
         if p.is_dir() {
             let is_bag = p.join("metadata.yaml").exists()
                 || std::fs::read_dir(&p)
-                    .map(|d| {
-                        d.flatten()
-                            .any(|e| e.path().extension().is_some_and(|x| x == "mcap"))
-                    })
+                    .map(|d| d.flatten().any(|e| bag_file_stem(&e.path()).is_some()))
                     .unwrap_or(false);
             if is_bag {
                 bags.push(p);
             }
-        } else if p.extension().is_some_and(|x| x == "mcap") {
+        } else if bag_file_stem(&p).is_some() {
             loose.push(p);
         }
     }
@@ -667,6 +664,15 @@ fn bags_in_folder(path: &Path) -> anyhow::Result<Option<Vec<PathBuf>>> {
     bags.extend(loose);
     bags.sort();
     Ok(Some(bags))
+}
+
+/// The name of a bag file without its storage suffix (`.mcap`, `.db3`, either with
+/// `.zstd`); `None` for any other file.
+fn bag_file_stem(path: &Path) -> Option<&str> {
+    let name = path.file_name()?.to_str()?;
+    let name = name.strip_suffix(".zstd").unwrap_or(name);
+    name.strip_suffix(".mcap")
+        .or_else(|| name.strip_suffix(".db3"))
 }
 
 /// Whether `files` are the pieces of one split rosbag2 bag named after `folder`
@@ -682,8 +688,7 @@ fn is_split_without_metadata(folder: &Path, files: &[PathBuf]) -> bool {
     };
     files.len() <= 1
         || files.iter().all(|f| {
-            f.file_stem()
-                .and_then(|s| s.to_str())
+            bag_file_stem(f)
                 .and_then(|s| s.strip_prefix(stem.as_str()))
                 .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
         })
