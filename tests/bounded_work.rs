@@ -126,7 +126,8 @@ fn special_files_are_refused_not_read_forever() {
         .success());
     refused(
         &["replay", folder.to_str().unwrap()],
-        &["b.mcap", "not a regular file"],
+        // A folder of loose bags: the FIFO is one bag of it, refused by name.
+        &["b.mcap", "FIFO"],
     );
     refused(&["wheel", "--soil", "/dev/zero"], &["--soil", "/dev/zero"]);
     refused(&["simulate", "--soil", "/dev/zero"], &["/dev/zero"]);

@@ -614,9 +614,14 @@ fn folder(
     let gated = finish_gate(a, summary.gate.as_ref());
     anyhow::ensure!(
         summary.failed == 0,
-        "{} of {} bags failed",
+        "{} of {} bags failed: {}",
         summary.failed,
-        summary.bags
+        summary.bags,
+        failed_runs
+            .iter()
+            .map(|(name, e)| format!("{name}: {e}"))
+            .collect::<Vec<_>>()
+            .join("; ")
     );
     gated
 }
