@@ -98,8 +98,8 @@ fn sigkilled_record_is_recovered_but_for_the_last_second() {
         d,
         &dir.path().join("plant.log"),
     );
-    // Wait until closed chunks hold 3 s of messages (discovery done, data flowing): recover a
-    // copy of the growing .part each time.
+    // Wait until closed chunks hold 5 s of messages (discovery done, data flowing for a
+    // while): recover a copy of the growing .part each time.
     let probe = dir.path().join("probe.mcap");
     let copy = dir.path().join("copy.bin");
     let deadline = Instant::now() + Duration::from_secs(60);
@@ -114,13 +114,12 @@ fn sigkilled_record_is_recovered_but_for_the_last_second() {
             std::fs::copy(&p, &copy).unwrap();
             // A .part just opened may not hold the magic bytes yet: probe again.
             let n = try_recover(&copy, &probe).map_or(0, |r| r["messages"].as_u64().unwrap());
-            if n >= 3 * STATE_HZ as u64 {
+            if n >= 5 * STATE_HZ as u64 {
                 break;
             }
         }
         std::thread::sleep(Duration::from_millis(200));
     }
-    std::thread::sleep(Duration::from_secs(2));
     let killed_at = now_ns();
     rec.0.kill().unwrap();
     rec.0.wait().unwrap();
