@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use std::sync::OnceLock;
 
 use crate::error::{in_range, non_negative, positive, Error, Result};
 
@@ -75,6 +76,17 @@ const BUILTIN: [(&str, &str); 4] = [
     ),
 ];
 
+fn parse_builtin(i: usize) -> Result<Soil> {
+    let (name, text) = BUILTIN[i % BUILTIN.len()];
+    Soil::from_yaml_str(text, Path::new(&format!("config/soils/{name}.yaml")))
+}
+
+/// The built-in soils parsed once per process (a replay asks for one per terrain message).
+fn parsed_builtins() -> &'static [Option<Soil>] {
+    static PARSED: OnceLock<Vec<Option<Soil>>> = OnceLock::new();
+    PARSED.get_or_init(|| (0..BUILTIN.len()).map(|i| parse_builtin(i).ok()).collect())
+}
+
 /// Soil parameters estimated on the rover (what a `TerrainClass` message carries): the
 /// Bekker–Wong (4.1–4.2) and Janosi (4.3) parameters, SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -140,20 +152,17 @@ impl Soil {
 
     /// All built-in soils, validated.
     pub fn builtins() -> Result<Vec<Soil>> {
-        BUILTIN
-            .iter()
-            .map(|(name, text)| {
-                Soil::from_yaml_str(text, Path::new(&format!("config/soils/{name}.yaml")))
-            })
-            .collect()
+        BUILTIN.iter().map(|(name, _)| Soil::builtin(name)).collect()
     }
 
     /// A built-in soil by name (`dry_sand`, `sandy_loam`, `clayey_soil`, `mars_simulant`).
     pub fn builtin(name: &str) -> Result<Soil> {
-        match BUILTIN.iter().find(|(n, _)| *n == name) {
-            Some((n, text)) => {
-                Soil::from_yaml_str(text, Path::new(&format!("config/soils/{n}.yaml")))
-            }
+        match BUILTIN.iter().position(|(n, _)| *n == name) {
+            Some(i) => match parsed_builtins().get(i) {
+                Some(Some(soil)) => Ok(soil.clone()),
+                // Not parsed: parse again for the error.
+                _ => parse_builtin(i),
+            },
             None => Err(Error::UnknownName {
                 kind: "soil",
                 name: name.to_string(),
