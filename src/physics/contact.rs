@@ -85,6 +85,10 @@ pub fn entry_from_sinkage(radius_m: f64, sinkage_m: f64) -> f64 {
 /// Exit angle θr = −acos(1 − λh/r) with h = r(1 − cos θf) (4.8; erratum in
 /// docs/thesis_errata.md: behind the vertical, so negative). λ = 0 gives θr = 0.
 pub fn exit_angle(lambda: f64, entry_rad: f64) -> f64 {
+    // λ = 1 (equal sinkage front and rear): θr = −θf, without the round trip through cos.
+    if lambda == 1.0 && entry_rad.abs() <= std::f64::consts::PI {
+        return -entry_rad.abs();
+    }
     let ratio = 1.0 - lambda * (1.0 - entry_rad.cos());
     -ratio.clamp(-1.0, 1.0).acos()
 }

@@ -333,6 +333,46 @@ impl ContactTable {
         }
     }
 
+    /// Fx, Fz, T at (`entry_rad`, `slip`) as [`ContactTable::forces`] gives them, and their
+    /// slip derivative only when `with_slip_slope` (a plant step whose lagged derivative is
+    /// still fresh does not need it).
+    pub fn forces_in_motion(
+        &self,
+        entry_rad: f64,
+        slip: f64,
+        with_slip_slope: bool,
+    ) -> (WheelForces, Option<[f64; 3]>) {
+        if with_slip_slope || entry_rad <= 0.0 {
+            let f = self.forces(entry_rad, slip);
+            return (f.forces, with_slip_slope.then_some(f.d_ds));
+        }
+        let (i, t) = locate(entry_rad, 0.0, ENTRY_STEP_RAD, self.n_entry);
+        let (j, u) = locate(slip, -SLIP_LIMIT, SLIP_STEP, self.n_slip);
+        let wt = catmull_rom(t).0;
+        let ws = catmull_rom(u).0;
+        let stencil = self.stencil(i, j);
+        let mut f = [0.0; 3];
+        for (a, wa) in wt.iter().enumerate() {
+            let mut row = [0.0; 3];
+            for (b, v) in stencil[4 * a..4 * a + 4].iter().enumerate() {
+                for k in 0..3 {
+                    row[k] += ws[b] * v[k];
+                }
+            }
+            for k in 0..3 {
+                f[k] += wa * row[k];
+            }
+        }
+        (
+            WheelForces {
+                drawbar_pull_n: f[0],
+                vertical_n: f[1],
+                torque_nm: f[2],
+            },
+            None,
+        )
+    }
+
     /// The self-propelled point of the tabulated wheel under `load_n`: the entry angle and
     /// slip at which Fz = W and Fx = 0, by Newton's method on both from (`entry_guess`, 0),
     /// within slip bounds `[lo, hi]`. `None` when it does not converge there (the caller

@@ -11,7 +11,6 @@
 //! the thesis's eight equations (4.38–4.43 with the joint conditions 4.50–4.51) gives these
 //! four; the appendix code's sign and inertia slips are not carried over.
 
-use std::ops::AddAssign;
 use std::sync::Arc;
 
 use nalgebra::{Rotation2, SMatrix, SVector, Vector2};
@@ -21,7 +20,7 @@ use super::geometry::MassModel;
 use super::terrain::Terrain;
 use crate::error::{Error, Result};
 use crate::physics::contact::{self, ContactAngles, Wheel, WheelForces};
-use crate::physics::contact_table::{ContactModel, ContactTable, TableKey};
+use crate::physics::contact_table::{ContactModel, ContactTable};
 use crate::physics::{Motor, MotorLaw, Soil};
 
 /// Rocker+chassis and bogie indices.
@@ -200,15 +199,16 @@ impl SlipJacobian {
     }
 }
 
-/// The contact tables a plant uses (tabulated model): one per soil for the current wheel.
-/// A table is consulted only while the wheel keeps its shape from one step to the next;
-/// while it reshapes, every step takes the quadrature (a table per passing radius would cost
-/// more than it saves).
+/// The contact tables a plant uses (tabulated model): one per soil of its terrain (by the
+/// terrain's soil index) for the current wheel. A table is consulted only while the wheel
+/// keeps its shape from one step to the next; while it reshapes, every step takes the
+/// quadrature (a table per passing radius would cost more than it saves). A new terrain
+/// must start a new set ([`ContactCache::new_terrain`]): the indices are its soils'.
 #[derive(Debug, Clone, Default)]
 pub struct TableSet {
     last_wheel: Option<Wheel>,
     stable: bool,
-    tables: Vec<Arc<ContactTable>>,
+    tables: Vec<Option<Arc<ContactTable>>>,
 }
 
 impl TableSet {
@@ -221,20 +221,19 @@ impl TableSet {
         self.last_wheel = Some(*wheel);
     }
 
-    /// The table of `soil` for `wheel`, if the wheel held its shape since the last step.
-    fn get(&mut self, soil: &Soil, wheel: &Wheel) -> Option<&ContactTable> {
+    /// The table of `soil` (the terrain's soil `index`) for `wheel`, if the wheel held its
+    /// shape since the last step.
+    fn get(&mut self, index: usize, soil: &Soil, wheel: &Wheel) -> Option<&ContactTable> {
         if !self.stable {
             return None;
         }
-        let key = TableKey::new(soil, wheel);
-        let at = match self.tables.iter().position(|t| t.key() == key) {
-            Some(i) => i,
-            None => {
-                self.tables.push(ContactTable::shared(soil, wheel));
-                self.tables.len() - 1
-            }
-        };
-        self.tables.get(at).map(|t| t.as_ref())
+        if self.tables.len() <= index {
+            self.tables.resize(index + 1, None);
+        }
+        let slot = self.tables.get_mut(index)?;
+        let table: &Arc<ContactTable> =
+            slot.get_or_insert_with(|| ContactTable::shared(soil, wheel));
+        Some(table)
     }
 }
 
@@ -245,6 +244,15 @@ pub struct ContactCache {
     pub jacobians: [SlipJacobian; 3],
     /// Tables in use (tabulated model).
     pub tables: TableSet,
+    /// The state the last step ended in and its kinematics (the next step starts there).
+    pub kinematics: Option<(DynState, Kinematics)>,
+}
+
+impl ContactCache {
+    /// The plant's terrain changed: its soil indices are new.
+    pub fn new_terrain(&mut self) {
+        self.tables = TableSet::default();
+    }
 }
 
 /// Constant model data.
@@ -500,26 +508,28 @@ impl Dynamics {
         };
         let rolling_angles = (mu > 0.0).then(|| ContactAngles::from_entry(soil, entry, slip));
         let table = match (self.contact_model, tables) {
-            (ContactModel::Tabulated, Some(t)) if mu > 0.0 => t.get(soil, wheel),
+            (ContactModel::Tabulated, Some(t)) if mu > 0.0 => t.get(soil_index, soil, wheel),
             _ => None,
         };
         let (roll, droll_ds) = if let Some(table) = table {
             // The table's own slip derivative, lagged as the quadrature's is: the two models
             // then take the same implicit step and differ only in their forces.
-            let f = table.forces(entry, slip);
-            if cache.stale(slip, entry, wheel.radius_m) {
-                *cache = SlipJacobian {
-                    slip,
-                    entry,
-                    radius: wheel.radius_m,
-                    d: f.d_ds,
-                    age: 0,
-                    valid: true,
-                };
-            } else {
-                cache.age += 1;
+            let stale = cache.stale(slip, entry, wheel.radius_m);
+            let (f, d_ds) = table.forces_in_motion(entry, slip, stale);
+            match d_ds {
+                Some(d) => {
+                    *cache = SlipJacobian {
+                        slip,
+                        entry,
+                        radius: wheel.radius_m,
+                        d,
+                        age: 0,
+                        valid: true,
+                    }
+                }
+                None => cache.age += 1,
             }
-            (f.forces, cache.d)
+            (f, cache.d)
         } else if let Some(a) = rolling_angles {
             let f0 = contact::rigid_forces(soil, wheel, a, slip);
             if cache.stale(slip, entry, wheel.radius_m) {
@@ -623,7 +633,12 @@ impl Dynamics {
                     torque_nm: tq,
                 },
                 force_world_n: [f_world.x, f_world.y],
-                ground_slope_rad: (-n.x).atan2(n.y),
+                // (Level ground, the common case, without the atan2.)
+                ground_slope_rad: if n.x == 0.0 && n.y > 0.0 {
+                    -n.x
+                } else {
+                    (-n.x).atan2(n.y)
+                },
                 soil_index,
             },
             ContactJac {
@@ -686,8 +701,15 @@ impl Dynamics {
         dt: f64,
         cache: &mut ContactCache,
     ) -> Result<([WheelContact; 3], Kinematics)> {
-        let k = self.kinematics(s);
-        let ContactCache { jacobians, tables } = cache;
+        let k = match &cache.kinematics {
+            Some((at, k)) if at == s => *k,
+            _ => self.kinematics(s),
+        };
+        let ContactCache {
+            jacobians,
+            tables,
+            kinematics,
+        } = cache;
         tables.begin_step(wheel);
         let mut contacts = [WheelContact::NONE; 3];
         let mut jacs = [ContactJac::default(); 3];
@@ -773,10 +795,15 @@ impl Dynamics {
             let relax = dt * v_t.abs() / jacs[i].patch_m.max(1e-6);
             s.shear_m[i] = (s.shear_m[i] + dt * w) / (1.0 + relax);
         }
+        *kinematics = Some((*s, k1));
         Ok((contacts, k1))
     }
 
-    /// Assembles and solves (M − dt·∂f/∂u) Δu = dt·f for the velocity increment.
+    /// Assembles and solves (M − dt·∂f/∂u) Δu = dt·f for the velocity increment
+    /// u = (q̇, ω). The three wheel spins couple to the linkage only through their own
+    /// row and column, so their block is diagonal: they are eliminated first (a Schur
+    /// complement, 4×4 left to factor) unless a pivot there is small, when the whole 7×7
+    /// system is factored with row pivoting.
     #[allow(clippy::too_many_arguments)]
     fn solve_step(
         &self,
@@ -788,20 +815,24 @@ impl Dynamics {
         clamp: [f64; 3],
         dt: f64,
     ) -> Result<SVector<f64, 7>> {
-        let mut m = SMatrix::<f64, 7, 7>::zeros();
-        let mut f = SVector::<f64, 7>::zeros();
-        let mut d = SMatrix::<f64, 7, 7>::zeros();
+        // Linkage block: mass matrix, forces and force slopes in q̇.
+        let mut m = SMatrix::<f64, 4, 4>::zeros();
+        let mut f = SVector::<f64, 4>::zeros();
+        let mut d = SMatrix::<f64, 4, 4>::zeros();
+        // Wheel spins: ∂Q/∂ω_i (column), ∂g_i/∂q̇ (row), ∂g_i/∂ω_i and g_i.
+        let mut col = [SVector::<f64, 4>::zeros(); 3];
+        let mut row = [SVector::<f64, 4>::zeros(); 3];
+        let mut diag = [0.0; 3];
+        let mut g = [0.0; 3];
         // Bodies: mass matrix, gravity, velocity-product terms (a = … − φ̇² c).
         for b in 0..2 {
             let j = point_jac(b, k.cg_off[b]);
             let e = angle_row(b);
             let mb = self.mass[b];
-            let mq = j.transpose() * j * mb + e * e.transpose() * self.inertia[b];
-            m.fixed_view_mut::<4, 4>(0, 0).add_assign(&mq);
+            m += j.transpose() * j * mb + e * e.transpose() * self.inertia[b];
             let force =
                 Vector2::new(0.0, -mb * self.gravity) + k.cg_off[b] * (mb * k.phid[b].powi(2));
-            f.fixed_rows_mut::<4>(0)
-                .add_assign(&(j.transpose() * force));
+            f += j.transpose() * force;
         }
         for i in 0..3 {
             let body = WHEEL_BODY[i];
@@ -818,32 +849,53 @@ impl Dynamics {
                 (clamp[i], 0.0)
             };
             let fw = Vector2::from(c.force_world_n);
-            f.fixed_rows_mut::<4>(0)
-                .add_assign(&(j.transpose() * fw + e * tau));
-            f[4 + i] = tau - c.local.torque_nm;
-            m[(4 + i, 4 + i)] = self.wheel_inertia;
+            f += j.transpose() * fw + e * tau;
+            g[i] = tau - c.local.torque_nm;
             // ∂Q/∂q̇ from wheel forces.
-            let dft_dv = cj.d_dv[0];
-            let dfn_dv = cj.d_dv[1];
-            let dq = jt_t * (jt_t.transpose() * dft_dv) + jt_n * (jt_t.transpose() * dfn_dv)
+            let (dft_dv, dfn_dv) = (cj.d_dv[0], cj.d_dv[1]);
+            d += jt_t * (jt_t.transpose() * dft_dv) + jt_n * (jt_t.transpose() * dfn_dv)
                 - jt_n * jt_n.transpose() * cj.damping
                 - e * e.transpose() * km;
-            d.fixed_view_mut::<4, 4>(0, 0).add_assign(&dq);
-            let dq_dw = jt_t * cj.d_dw[0] + jt_n * cj.d_dw[1] - e * km;
-            d.fixed_view_mut::<4, 1>(0, 4 + i).add_assign(&dq_dw);
-            let dg_dq = -e * km - jt_t * cj.d_dv[2];
-            d.fixed_view_mut::<1, 4>(4 + i, 0)
-                .add_assign(&dg_dq.transpose());
-            d[(4 + i, 4 + i)] += -km - cj.d_dw[2];
+            col[i] = jt_t * cj.d_dw[0] + jt_n * cj.d_dw[1] - e * km;
+            row[i] = -e * km - jt_t * cj.d_dv[2];
+            diag[i] = -km - cj.d_dw[2];
         }
         // Bogie stop on q₃ (relative bogie angle), its spring implicit like the contact's.
         let (tau, ks, cs) = self.joints.stop(s.q[3], s.qd[3]);
         f[3] += tau - ks * dt * s.qd[3];
         d[(3, 3)] -= ks * dt + cs;
-        let a = m - d * dt;
-        let rhs = f * dt;
-        a.lu()
-            .solve(&rhs)
-            .ok_or_else(|| Error::NoSolution("dynamics: singular step matrix".into()))
+        let a11 = m - d * dt;
+        let a22 = diag.map(|x| self.wheel_inertia - x * dt);
+        let singular = || Error::NoSolution("dynamics: singular step matrix".into());
+        if a22.iter().all(|&p| p > 0.1 * self.wheel_inertia) {
+            let mut schur = a11;
+            let mut rhs = f * dt;
+            for i in 0..3 {
+                // A₁₂ = −dt·col, A₂₁ = −dt·row.
+                let w = dt * dt / a22[i];
+                schur -= col[i] * row[i].transpose() * w;
+                rhs += col[i] * (dt * g[i] * dt / a22[i]);
+            }
+            let dq = schur.lu().solve(&rhs).ok_or_else(singular)?;
+            let mut du = SVector::<f64, 7>::zeros();
+            du.fixed_rows_mut::<4>(0).copy_from(&dq);
+            for i in 0..3 {
+                du[4 + i] = (g[i] * dt + dt * row[i].dot(&dq)) / a22[i];
+            }
+            return Ok(du);
+        }
+        let mut a = SMatrix::<f64, 7, 7>::zeros();
+        let mut rhs = SVector::<f64, 7>::zeros();
+        a.fixed_view_mut::<4, 4>(0, 0).copy_from(&a11);
+        rhs.fixed_rows_mut::<4>(0).copy_from(&(f * dt));
+        for i in 0..3 {
+            a.fixed_view_mut::<4, 1>(0, 4 + i)
+                .copy_from(&(-col[i] * dt));
+            a.fixed_view_mut::<1, 4>(4 + i, 0)
+                .copy_from(&(-row[i] * dt).transpose());
+            a[(4 + i, 4 + i)] = a22[i];
+            rhs[4 + i] = g[i] * dt;
+        }
+        a.lu().solve(&rhs).ok_or_else(singular)
     }
 }

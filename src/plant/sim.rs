@@ -431,6 +431,7 @@ impl Plant {
     /// stays.
     pub fn set_terrain(&mut self, terrain: Terrain) -> Result<()> {
         let old = std::mem::replace(&mut self.terrain, terrain);
+        self.jacobians.new_terrain();
         if let Err(e) = self.check_step() {
             self.terrain = old;
             return Err(e);

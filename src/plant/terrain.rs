@@ -422,37 +422,42 @@ impl Terrain {
         };
         // The nearest segment by squared distance; only the winner pays for the root and
         // its normal.
-        let mut nearest: Option<(f64, Vector2<f64>, Vector2<f64>)> = None;
+        let mut nearest: Option<(f64, Vector2<f64>, Vector2<f64>, bool)> = None;
         if let Some(window) = self.pts.get(lo..hi) {
             for w in window.windows(2) {
                 let (a, b) = (w[0], w[1]);
                 let ab = b - a;
-                let t = ((centre - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+                let u = (centre - a).dot(&ab) / ab.norm_squared();
+                let t = u.clamp(0.0, 1.0);
                 let p = a + ab * t;
                 let d2 = (centre - p).norm_squared();
-                if d2 < nearest.map_or(f64::INFINITY, |(best, _, _)| best) {
-                    nearest = Some((d2, p, ab));
+                if d2 < nearest.map_or(f64::INFINITY, |(best, _, _, _)| best) {
+                    nearest = Some((d2, p, ab, u > 0.0 && u < 1.0));
                 }
             }
         }
-        let mut best = flat(centre.x);
-        best.distance_m = f64::INFINITY;
-        if let Some((d2, p, ab)) = nearest {
-            let d = d2.sqrt();
-            let up = Vector2::new(-ab.y, ab.x).normalize();
-            let normal = if d > 1e-12 { (centre - p) / d } else { up };
-            // A centre below the ground: keep the signed distance negative.
-            let below = (centre - p).dot(&up) < 0.0;
-            best = GroundContact {
-                point: p,
-                distance_m: if below { -d } else { d },
-                normal: if below { up } else { normal },
-            };
+        // (The flat fallback, a search of its own, only when no segment answered.)
+        match nearest {
+            Some((d2, p, ab, interior)) if d2.is_finite() => {
+                let d = d2.sqrt();
+                let up = Vector2::new(-ab.y, ab.x).normalize();
+                // Inside a segment the normal is the segment's own; at a vertex, the
+                // direction to the centre.
+                let normal = if interior || d <= 1e-12 {
+                    up
+                } else {
+                    (centre - p) / d
+                };
+                // A centre below the ground: keep the signed distance negative.
+                let below = (centre - p).dot(&up) < 0.0;
+                GroundContact {
+                    point: p,
+                    distance_m: if below { -d } else { d },
+                    normal: if below { up } else { normal },
+                }
+            }
+            _ => flat(centre.x),
         }
-        if !best.distance_m.is_finite() {
-            best = flat(centre.x);
-        }
-        best
     }
 }
 
