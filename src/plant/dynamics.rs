@@ -864,38 +864,111 @@ impl Dynamics {
         let (tau, ks, cs) = self.joints.stop(s.q[3], s.qd[3]);
         f[3] += tau - ks * dt * s.qd[3];
         d[(3, 3)] -= ks * dt + cs;
-        let a11 = m - d * dt;
-        let a22 = diag.map(|x| self.wheel_inertia - x * dt);
-        let singular = || Error::NoSolution("dynamics: singular step matrix".into());
-        if a22.iter().all(|&p| p > 0.1 * self.wheel_inertia) {
-            let mut schur = a11;
-            let mut rhs = f * dt;
-            for i in 0..3 {
-                // A₁₂ = −dt·col, A₂₁ = −dt·row.
-                let w = dt * dt / a22[i];
-                schur -= col[i] * row[i].transpose() * w;
-                rhs += col[i] * (dt * g[i] * dt / a22[i]);
-            }
-            let dq = schur.lu().solve(&rhs).ok_or_else(singular)?;
-            let mut du = SVector::<f64, 7>::zeros();
-            du.fixed_rows_mut::<4>(0).copy_from(&dq);
-            for i in 0..3 {
-                du[4 + i] = (g[i] * dt + dt * row[i].dot(&dq)) / a22[i];
-            }
-            return Ok(du);
+        let system = StepSystem {
+            a11: m - d * dt,
+            col: col.map(|c| -c * dt),
+            row: row.map(|r| -r * dt),
+            a22: diag.map(|x| self.wheel_inertia - x * dt),
+            rhs1: f * dt,
+            rhs2: g.map(|x| x * dt),
+        };
+        system.solve(0.1 * self.wheel_inertia)
+    }
+}
+
+/// The step's linear system [A₁₁ A₁₂; A₂₁ A₂₂] (Δq̇, Δω) = (b₁, b₂): A₁₂'s columns and A₂₁'s
+/// rows are one per wheel spin, A₂₂ is diagonal.
+#[derive(Debug, Clone, Copy)]
+struct StepSystem {
+    a11: SMatrix<f64, 4, 4>,
+    col: [SVector<f64, 4>; 3],
+    row: [SVector<f64, 4>; 3],
+    a22: [f64; 3],
+    rhs1: SVector<f64, 4>,
+    rhs2: [f64; 3],
+}
+
+impl StepSystem {
+    /// Eliminates the spins first when every A₂₂ pivot exceeds `min_pivot`, else factors
+    /// the whole matrix.
+    fn solve(&self, min_pivot: f64) -> Result<SVector<f64, 7>> {
+        if !self.a22.iter().all(|&p| p > min_pivot) {
+            return self.solve_full();
         }
-        let mut a = SMatrix::<f64, 7, 7>::zeros();
-        let mut rhs = SVector::<f64, 7>::zeros();
-        a.fixed_view_mut::<4, 4>(0, 0).copy_from(&a11);
-        rhs.fixed_rows_mut::<4>(0).copy_from(&(f * dt));
+        let mut schur = self.a11;
+        let mut rhs = self.rhs1;
         for i in 0..3 {
-            a.fixed_view_mut::<4, 1>(0, 4 + i)
-                .copy_from(&(-col[i] * dt));
-            a.fixed_view_mut::<1, 4>(4 + i, 0)
-                .copy_from(&(-row[i] * dt).transpose());
-            a[(4 + i, 4 + i)] = a22[i];
-            rhs[4 + i] = g[i] * dt;
+            schur -= self.col[i] * self.row[i].transpose() / self.a22[i];
+            rhs -= self.col[i] * (self.rhs2[i] / self.a22[i]);
         }
-        a.lu().solve(&rhs).ok_or_else(singular)
+        let dq = schur.lu().solve(&rhs).ok_or_else(singular)?;
+        let mut du = SVector::<f64, 7>::zeros();
+        du.fixed_rows_mut::<4>(0).copy_from(&dq);
+        for i in 0..3 {
+            du[4 + i] = (self.rhs2[i] - self.row[i].dot(&dq)) / self.a22[i];
+        }
+        Ok(du)
+    }
+
+    /// The 7×7 matrix, factored with row pivoting.
+    fn solve_full(&self) -> Result<SVector<f64, 7>> {
+        let (a, b) = self.full();
+        a.lu().solve(&b).ok_or_else(singular)
+    }
+
+    fn full(&self) -> (SMatrix<f64, 7, 7>, SVector<f64, 7>) {
+        let mut a = SMatrix::<f64, 7, 7>::zeros();
+        let mut b = SVector::<f64, 7>::zeros();
+        a.fixed_view_mut::<4, 4>(0, 0).copy_from(&self.a11);
+        b.fixed_rows_mut::<4>(0).copy_from(&self.rhs1);
+        for i in 0..3 {
+            a.fixed_view_mut::<4, 1>(0, 4 + i).copy_from(&self.col[i]);
+            a.fixed_view_mut::<1, 4>(4 + i, 0)
+                .copy_from(&self.row[i].transpose());
+            a[(4 + i, 4 + i)] = self.a22[i];
+            b[4 + i] = self.rhs2[i];
+        }
+        (a, b)
+    }
+}
+
+fn singular() -> Error {
+    Error::NoSolution("dynamics: singular step matrix".into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+        /// Eliminating the spins first solves the same system as factoring all of it: both
+        /// answers satisfy A·x = b and agree.
+        #[test]
+        fn spins_eliminated_first_solve_the_full_system(
+            a11 in proptest::collection::vec(-1.0f64..1.0, 16),
+            coupling in proptest::collection::vec(-1.0f64..1.0, 24),
+            a22 in proptest::collection::vec(0.5f64..2.0, 3),
+            b in proptest::collection::vec(-10.0f64..10.0, 7),
+        ) {
+            let mut m = SMatrix::<f64, 4, 4>::from_column_slice(&a11);
+            m += SMatrix::<f64, 4, 4>::identity() * 4.0;
+            let v = |k: usize| SVector::<f64, 4>::from_column_slice(&coupling[4 * k..4 * k + 4]);
+            let sys = StepSystem {
+                a11: m,
+                col: [v(0), v(1), v(2)],
+                row: [v(3), v(4), v(5)],
+                a22: [a22[0], a22[1], a22[2]],
+                rhs1: SVector::<f64, 4>::from_column_slice(&b[..4]),
+                rhs2: [b[4], b[5], b[6]],
+            };
+            let (a, rhs) = sys.full();
+            let schur = sys.solve(0.0).unwrap();
+            let full = sys.solve_full().unwrap();
+            let scale = rhs.norm().max(1.0);
+            prop_assert!((a * schur - rhs).norm() < 1e-9 * scale);
+            prop_assert!((schur - full).norm() < 1e-9 * full.norm().max(1.0));
+        }
     }
 }
