@@ -9,7 +9,7 @@ use super::metadata::Rosbag2Metadata;
 use super::sqlite::{self, DbFile, DbTopic};
 use super::{bag_error, MESSAGE_ENCODING, PROFILE, SCHEMA_ENCODING};
 use crate::error::{Error, Result};
-use crate::msgs::{decode_payload, RosMessage};
+use crate::msgs::{decode_payload, decode_payload_into, DecodeInto, RosMessage};
 use mcap::records::{op, ChunkIndex};
 use mcap::sans_io::indexed_reader::{IndexedReadEvent, IndexedReader, IndexedReaderOptions};
 use mcap::sans_io::summary_reader::{SummaryReadEvent, SummaryReader, SummaryReaderOptions};
@@ -55,6 +55,18 @@ pub struct BagMessage {
 impl BagMessage {
     /// Decodes the payload as `T`, checking that the channel's type is `T`'s.
     pub fn decode<T: RosMessage>(&self) -> Result<T> {
+        self.check_type::<T>()?;
+        decode_payload::<T>(&self.data).map_err(|e| self.undecodable(e))
+    }
+
+    /// [`BagMessage::decode`] into `out`, reusing its strings and arrays (the value and the
+    /// errors are the same; on an error `out` holds no message).
+    pub fn decode_into<T: RosMessage + DecodeInto>(&self, out: &mut T) -> Result<()> {
+        self.check_type::<T>()?;
+        decode_payload_into(&self.data, out).map_err(|e| self.undecodable(e))
+    }
+
+    fn check_type<T: RosMessage>(&self) -> Result<()> {
         if &*self.ros_type != T::ros_type() {
             return Err(Error::NoSolution(format!(
                 "topic {}: type {} is not {}",
@@ -63,12 +75,14 @@ impl BagMessage {
                 T::ros_type()
             )));
         }
-        decode_payload::<T>(&self.data).map_err(|e| {
-            Error::NoSolution(format!(
-                "topic {} at {} ns: {e}",
-                self.topic, self.log_time_ns
-            ))
-        })
+        Ok(())
+    }
+
+    fn undecodable(&self, e: crate::msgs::CdrError) -> Error {
+        Error::NoSolution(format!(
+            "topic {} at {} ns: {e}",
+            self.topic, self.log_time_ns
+        ))
     }
 }
 
@@ -133,6 +147,8 @@ pub struct BagReader {
     message_compressed: bool,
     heads: Vec<Option<BagMessage>>,
     started: bool,
+    /// A payload buffer handed back ([`BagReader::recycle`]) for the next message read.
+    spare: Option<Vec<u8>>,
 }
 
 fn read_exact_at(file: &mut File, path: &Path, offset: u64, buf: &mut [u8]) -> Result<()> {
@@ -470,8 +486,9 @@ impl McapFile {
         Ok(())
     }
 
-    /// The next message of this file in log-time order.
-    fn next_message(&mut self) -> Result<Option<BagMessage>> {
+    /// The next message of this file in log-time order (its payload in `spare`'s buffer,
+    /// if there is one).
+    fn next_message(&mut self, spare: &mut Option<Vec<u8>>) -> Result<Option<BagMessage>> {
         enum Step {
             Load(u64),
             Message(mcap::records::MessageHeader, Vec<u8>),
@@ -486,7 +503,10 @@ impl McapFile {
                 Some(Err(e)) => return Err(mcap_err(&self.path, "cannot read messages", e)),
                 Some(Ok(IndexedReadEvent::ReadChunkRequest { offset, .. })) => Step::Load(offset),
                 Some(Ok(IndexedReadEvent::Message { header, data })) => {
-                    Step::Message(header, data.to_vec())
+                    let mut buf = spare.take().unwrap_or_default();
+                    buf.clear();
+                    buf.extend_from_slice(data);
+                    Step::Message(header, buf)
                 }
             };
             match step {
@@ -644,9 +664,9 @@ impl StorageFile {
         })
     }
 
-    fn next_message(&mut self) -> Result<Option<BagMessage>> {
+    fn next_message(&mut self, spare: &mut Option<Vec<u8>>) -> Result<Option<BagMessage>> {
         match &mut self.storage {
-            Storage::Mcap(f) => f.next_message(),
+            Storage::Mcap(f) => f.next_message(spare),
             Storage::Sqlite(f) => f.next_message(),
         }
     }
@@ -806,6 +826,7 @@ impl BagReader {
             ros_distro: ros_distro.filter(|d| !d.is_empty()),
             message_compressed,
             heads: vec![None; n],
+            spare: None,
             started: false,
         })
     }
@@ -887,7 +908,7 @@ impl BagReader {
         if !self.started {
             for (f, head) in self.files.iter_mut().zip(self.heads.iter_mut()) {
                 f.start()?;
-                *head = f.next_message()?;
+                *head = f.next_message(&mut self.spare)?;
             }
             self.started = true;
         }
@@ -905,7 +926,7 @@ impl BagReader {
         let (Some(file), Some(head)) = (self.files.get_mut(i), self.heads.get_mut(i)) else {
             return Ok(None);
         };
-        let next = file.next_message()?;
+        let next = file.next_message(&mut self.spare)?;
         let m = std::mem::replace(head, next);
         match m {
             Some(mut m) if self.message_compressed => {
@@ -922,6 +943,12 @@ impl BagReader {
             }
             other => Ok(other),
         }
+    }
+
+    /// Hands a message read back: its payload buffer holds the next message read, so a
+    /// caller that recycles each message reads without allocating one per message.
+    pub fn recycle(&mut self, m: BagMessage) {
+        self.spare = Some(m.data);
     }
 
     /// Iterates over all messages in log-time order; stops after the first error.

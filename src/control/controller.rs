@@ -287,23 +287,25 @@ impl Controller {
             reject(self, &mut step, e.to_string());
             return step;
         }
-        let mut idx = Vec::with_capacity(msg.name.len());
-        for (i, n) in msg.name.iter().enumerate() {
-            match self.name_index.get(n) {
-                Some(k) => idx.push(*k),
-                None => {
-                    let reason = format!(
-                        "WheelState.name[{i}] = '{n}' is not a configured wheel ({})",
-                        self.p.wheel_names.join(", ")
-                    );
-                    reject(self, &mut step, reason);
-                    return step;
-                }
-            }
+        if let Some((i, n)) = msg
+            .name
+            .iter()
+            .enumerate()
+            .find(|(i, n)| self.wheel_index(*i, n).is_none())
+        {
+            let reason = format!(
+                "WheelState.name[{i}] = '{n}' is not a configured wheel ({})",
+                self.p.wheel_names.join(", ")
+            );
+            reject(self, &mut step, reason);
+            return step;
         }
         self.stats.wheel_state_accepted += 1;
         self.last_wheel_ns = now_ns;
-        for (i, k) in idx.into_iter().enumerate() {
+        for (i, n) in msg.name.iter().enumerate() {
+            let Some(k) = self.wheel_index(i, n) else {
+                continue;
+            };
             let m = WheelMeasure {
                 radius_m: msg.radius_m.get(i).copied().unwrap_or(0.0),
                 width_m: msg.width_m.get(i).copied().unwrap_or(0.0),
@@ -455,6 +457,14 @@ impl Controller {
             name: self.p.wheel_names.clone(),
             duty_cycle: duty,
         }
+    }
+
+    /// The configured index of wheel `name`, looked up first at `i` (names are unique).
+    fn wheel_index(&self, i: usize, name: &str) -> Option<usize> {
+        if self.p.wheel_names.get(i).is_some_and(|n| n == name) {
+            return Some(i);
+        }
+        self.name_index.get(name).copied()
     }
 
     fn faulted_wheels(&self) -> Vec<String> {
@@ -640,7 +650,8 @@ impl Controller {
             TerrainKind::Slope { slope_deg } => slope_deg,
             _ => 0.0,
         };
-        let key = (soil.name.clone(), cell.key(), c.radius_m.to_bits());
+        let terrain_key = cell.key();
+        let key = (soil.name.clone(), terrain_key.clone(), c.radius_m.to_bits());
         let (torque_nm, omega_rad_s) = match self.loads.get(&key) {
             Some(v) => *v,
             None => {
@@ -654,7 +665,7 @@ impl Controller {
         };
         Some(Target {
             candidate: c,
-            terrain_key: cell.key(),
+            terrain_key,
             table_cell,
             source,
             metrics,
@@ -692,18 +703,19 @@ impl Controller {
         if !due {
             return;
         }
-        let target = p.target.clone();
         let changed = self
             .current
             .as_ref()
-            .map(|c| !same_size(&c.candidate, &target.candidate, 1e-9))
+            .map(|c| !same_size(&c.candidate, &p.target.candidate, 1e-9))
             .unwrap_or(true);
         if changed {
+            let target = p.target.clone();
             self.command(now_ns, target, step);
         } else if let Some(cur) = self.current.as_ref() {
             // Same wheel size: no new command, but the decision (and its reason) is recorded
             // for /diagnostics and the expectations follow the new cell.
-            if cur.terrain_key != target.terrain_key || cur.source != target.source {
+            if cur.terrain_key != p.target.terrain_key || cur.source != p.target.source {
+                let target = p.target.clone();
                 let reason = format!("{} (same wheel size, not re-sent)", target.reason);
                 self.record(
                     now_ns,

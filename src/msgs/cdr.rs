@@ -95,6 +95,162 @@ pub fn decode_payload<T: DeserializeOwned>(payload: &[u8]) -> Result<T, CdrError
     }
 }
 
+/// A little-endian CDR body read field by field (alignment counted from the start of the
+/// body, as `cdr-encoding` counts), for the hand-written decoders of the message types a
+/// replay reads at high rate ([`DecodeInto`]). Every read gives `None` on anything the serde
+/// path might treat differently (short input, a string without its NUL, bad UTF-8, a bool
+/// other than 0/1); the caller then decodes with serde, which gives the value or the error.
+pub struct Reader<'a> {
+    body: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Reader<'a> {
+    pub fn new(body: &'a [u8]) -> Reader<'a> {
+        Reader { body, pos: 0 }
+    }
+
+    fn align(&mut self, n: usize) -> Option<()> {
+        let pad = (n - self.pos % n) % n;
+        self.take(pad).map(|_| ())
+    }
+
+    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
+        let end = self.pos.checked_add(n)?;
+        let b = self.body.get(self.pos..end)?;
+        self.pos = end;
+        Some(b)
+    }
+
+    fn array<const N: usize>(&mut self) -> Option<[u8; N]> {
+        self.align(N)?;
+        self.take(N)?.try_into().ok()
+    }
+
+    pub fn u8(&mut self) -> Option<u8> {
+        self.take(1)?.first().copied()
+    }
+
+    pub fn bool(&mut self) -> Option<bool> {
+        match self.u8()? {
+            0 => Some(false),
+            1 => Some(true),
+            _ => None,
+        }
+    }
+
+    pub fn u32(&mut self) -> Option<u32> {
+        self.array().map(u32::from_le_bytes)
+    }
+
+    pub fn i32(&mut self) -> Option<i32> {
+        self.array().map(i32::from_le_bytes)
+    }
+
+    pub fn f32(&mut self) -> Option<f32> {
+        self.array().map(f32::from_le_bytes)
+    }
+
+    pub fn f64(&mut self) -> Option<f64> {
+        self.array().map(f64::from_le_bytes)
+    }
+
+    /// A sequence length that the rest of the body can hold at `min_size` bytes each.
+    fn count(&mut self, min_size: usize) -> Option<usize> {
+        let n = usize::try_from(self.u32()?).ok()?;
+        let rest = self.body.len().saturating_sub(self.pos);
+        (n.checked_mul(min_size)? <= rest).then_some(n)
+    }
+
+    /// A string into `out` (its buffer reused).
+    pub fn string_into(&mut self, out: &mut String) -> Option<()> {
+        let n = usize::try_from(self.u32()?).ok()?;
+        let (nul, text) = self.take(n)?.split_last()?;
+        if *nul != 0 {
+            return None;
+        }
+        // The same text as before (a name, a frame) needs no copy and no UTF-8 check.
+        if out.as_bytes() != text {
+            out.clear();
+            out.push_str(std::str::from_utf8(text).ok()?);
+        }
+        Some(())
+    }
+
+    /// A `string[]` into `out`, reusing its strings.
+    pub fn strings_into(&mut self, out: &mut Vec<String>) -> Option<()> {
+        let n = self.count(5)?;
+        out.truncate(n);
+        for i in 0..n {
+            match out.get_mut(i) {
+                Some(s) => self.string_into(s)?,
+                None => {
+                    let mut s = String::new();
+                    self.string_into(&mut s)?;
+                    out.push(s);
+                }
+            }
+        }
+        Some(())
+    }
+
+    /// A `float64[]` into `out` (its buffer reused).
+    pub fn f64s_into(&mut self, out: &mut Vec<f64>) -> Option<()> {
+        let n = self.count(8)?;
+        out.clear();
+        if n > 0 {
+            self.align(8)?;
+            let bytes = self.take(n.checked_mul(8)?)?;
+            out.extend(
+                bytes
+                    .chunks_exact(8)
+                    .filter_map(|c| c.try_into().ok().map(f64::from_le_bytes)),
+            );
+        }
+        (out.len() == n).then_some(())
+    }
+
+    /// A `uint8[]` into `out` (its buffer reused).
+    pub fn u8s_into(&mut self, out: &mut Vec<u8>) -> Option<()> {
+        let n = self.count(1)?;
+        out.clear();
+        out.extend_from_slice(self.take(n)?);
+        Some(())
+    }
+
+    /// The end of the message: at most the 3 bytes of padding [`decode`] allows.
+    fn finish(&self) -> Option<()> {
+        (self.body.len().saturating_sub(self.pos) <= 3).then_some(())
+    }
+}
+
+/// A message type with a hand-written decoder of its little-endian CDR body into an existing
+/// value (reusing its strings and arrays), giving what [`decode`] gives wherever it succeeds.
+pub trait DecodeInto: DeserializeOwned {
+    /// Reads the body into `out`; `None` (with `out` partly written) defers to serde.
+    fn read_into(r: &mut Reader<'_>, out: &mut Self) -> Option<()>;
+}
+
+/// The hand-written decoder alone on a ROS 2 payload: `None` where it defers to serde
+/// (big endian, anything unusual or malformed; `out` is then partly written).
+pub fn read_payload_into<T: DecodeInto>(payload: &[u8], out: &mut T) -> Option<()> {
+    let body = payload.strip_prefix(&ENCAPSULATION_CDR_LE)?;
+    let mut r = Reader::new(body);
+    T::read_into(&mut r, out)?;
+    r.finish()
+}
+
+/// [`decode_payload`] into `out`, without allocating once `out` has held a message as large
+/// (the hand-written decoder, [`DecodeInto`]); what it does not take, serde decodes, so the
+/// value and every error are [`decode_payload`]'s. On an error `out` holds no message.
+pub fn decode_payload_into<T: DecodeInto>(payload: &[u8], out: &mut T) -> Result<(), CdrError> {
+    if read_payload_into(payload, out).is_some() {
+        return Ok(());
+    }
+    *out = decode_payload::<T>(payload)?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,5 +1,6 @@
 //! `wheel_reconfig_msgs`: the node's own messages, field for field as in `msg/msg/*.msg`.
 
+use super::cdr::{DecodeInto, Reader};
 use super::{ros_message, Header};
 use serde::{Deserialize, Serialize};
 
@@ -75,6 +76,31 @@ impl WheelState {
     pub const IDLE: u8 = 0;
     pub const MOVING: u8 = 1;
     pub const FAULT: u8 = 2;
+
+    /// Makes `self` equal to `src`, reusing its strings and arrays (`clone_from` as the
+    /// derived `Clone` does not give it).
+    pub fn assign_from(&mut self, src: &WheelState) {
+        let WheelState {
+            header,
+            name,
+            radius_m,
+            width_m,
+            angular_velocity_rad_s,
+            motor_current_a,
+            duty_cycle,
+            actuator_status,
+        } = src;
+        self.header.stamp = header.stamp;
+        self.header.frame_id.clone_from(&header.frame_id);
+        self.name.clone_from(name);
+        self.radius_m.clone_from(radius_m);
+        self.width_m.clone_from(width_m);
+        self.angular_velocity_rad_s
+            .clone_from(angular_velocity_rad_s);
+        self.motor_current_a.clone_from(motor_current_a);
+        self.duty_cycle.clone_from(duty_cycle);
+        self.actuator_status.clone_from(actuator_status);
+    }
 }
 
 /// `wheel_reconfig_msgs/msg/WheelReconfig`: the target geometry per wheel.
@@ -138,3 +164,44 @@ ros_message!(
     "../../msg/msg/PwmSetpoint.msg",
     [Header]
 );
+
+/// `std_msgs/Header` fields in CDR order.
+fn read_header(r: &mut Reader<'_>, h: &mut Header) -> Option<()> {
+    h.stamp.sec = r.i32()?;
+    h.stamp.nanosec = r.u32()?;
+    r.string_into(&mut h.frame_id)
+}
+
+impl DecodeInto for WheelState {
+    fn read_into(r: &mut Reader<'_>, m: &mut Self) -> Option<()> {
+        read_header(r, &mut m.header)?;
+        r.strings_into(&mut m.name)?;
+        r.f64s_into(&mut m.radius_m)?;
+        r.f64s_into(&mut m.width_m)?;
+        r.f64s_into(&mut m.angular_velocity_rad_s)?;
+        r.f64s_into(&mut m.motor_current_a)?;
+        r.f64s_into(&mut m.duty_cycle)?;
+        r.u8s_into(&mut m.actuator_status)
+    }
+}
+
+impl DecodeInto for TerrainClass {
+    fn read_into(r: &mut Reader<'_>, m: &mut Self) -> Option<()> {
+        read_header(r, &mut m.header)?;
+        r.string_into(&mut m.soil)?;
+        m.confidence = r.f32()?;
+        m.slope_deg = r.f64()?;
+        m.obstacle_height_m = r.f64()?;
+        m.has_soil_parameters = r.bool()?;
+        let p = &mut m.soil_parameters;
+        read_header(r, &mut p.header)?;
+        p.n = r.f64()?;
+        p.kc = r.f64()?;
+        p.kphi = r.f64()?;
+        p.cohesion_pa = r.f64()?;
+        p.friction_angle_deg = r.f64()?;
+        p.shear_modulus_m = r.f64()?;
+        p.unit_weight_n_m3 = r.f64()?;
+        Some(())
+    }
+}

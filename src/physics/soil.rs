@@ -152,7 +152,10 @@ impl Soil {
 
     /// All built-in soils, validated.
     pub fn builtins() -> Result<Vec<Soil>> {
-        BUILTIN.iter().map(|(name, _)| Soil::builtin(name)).collect()
+        BUILTIN
+            .iter()
+            .map(|(name, _)| Soil::builtin(name))
+            .collect()
     }
 
     /// A built-in soil by name (`dry_sand`, `sandy_loam`, `clayey_soil`, `mars_simulant`).

@@ -20,7 +20,8 @@
 use super::{ActuatorStatus, Plant, PlantState};
 use crate::error::{Error, Result};
 use crate::msgs::{
-    check_lengths, Header, PlantState as PlantStateMsg, PwmSetpoint, WheelState as WheelStateMsg,
+    check_lengths, Header, PlantState as PlantStateMsg, PwmSetpoint, Time,
+    WheelState as WheelStateMsg,
 };
 use crate::physics::Motor;
 
@@ -136,22 +137,65 @@ impl WheelMap {
         Ok(out)
     }
 
+    /// The plant wheel of the configured name `name`, looked up first at index `i` (where a
+    /// message listing the wheels in the configured order has it).
+    pub fn wheel_at(&self, i: usize, name: &str) -> Option<usize> {
+        match (self.names.get(i), self.wheel.get(i)) {
+            (Some(n), Some(&k)) if n == name => Some(k),
+            _ => self.wheel_of(name),
+        }
+    }
+
     /// A `wheel_state` of every configured wheel from the plant's state, stamped `stamp_ns`.
     pub fn wheel_state(&self, st: &PlantState, stamp_ns: u64, frame_id: &str) -> WheelStateMsg {
+        let mut msg = WheelStateMsg::default();
+        self.fill_wheel_state(st, stamp_ns, frame_id, &mut msg);
+        msg
+    }
+
+    /// [`WheelMap::wheel_state`] written into `msg`, reusing its buffers (a caller that keeps
+    /// `msg` builds each message without allocating).
+    pub fn fill_wheel_state(
+        &self,
+        st: &PlantState,
+        stamp_ns: u64,
+        frame_id: &str,
+        msg: &mut WheelStateMsg,
+    ) {
         let status = status_code(st.actuator);
         let wheel = |k: usize| st.wheels.get(k);
-        let per =
-            |f: &dyn Fn(usize) -> f64| -> Vec<f64> { self.wheel.iter().map(|&k| f(k)).collect() };
-        WheelStateMsg {
-            header: Header::at(stamp_ns, frame_id.to_string()),
-            name: self.names.clone(),
-            radius_m: per(&|_| st.radius_m),
-            width_m: per(&|_| st.width_m),
-            angular_velocity_rad_s: per(&|k| wheel(k).map_or(0.0, |w| w.omega_rad_s)),
-            motor_current_a: per(&|k| wheel(k).map_or(0.0, |w| w.motor.current_a)),
-            duty_cycle: per(&|k| wheel(k).map_or(0.0, |w| w.duty_pct)),
-            actuator_status: vec![status; self.names.len()],
+        let per = |v: &mut Vec<f64>, f: &dyn Fn(usize) -> f64| {
+            v.clear();
+            v.extend(self.wheel.iter().map(|&k| f(k)));
+        };
+        msg.header.stamp = Time::from_nanos(stamp_ns);
+        if msg.header.frame_id != frame_id {
+            msg.header.frame_id.clear();
+            msg.header.frame_id.push_str(frame_id);
         }
+        if msg.name != self.names {
+            msg.name.clone_from(&self.names);
+        }
+        per(&mut msg.radius_m, &|_| st.radius_m);
+        per(&mut msg.width_m, &|_| st.width_m);
+        per(&mut msg.angular_velocity_rad_s, &|k| {
+            wheel(k).map_or(0.0, |w| w.omega_rad_s)
+        });
+        per(&mut msg.motor_current_a, &|k| {
+            wheel(k).map_or(0.0, |w| w.motor.current_a)
+        });
+        per(&mut msg.duty_cycle, &|k| {
+            wheel(k).map_or(0.0, |w| w.duty_pct)
+        });
+        msg.actuator_status.clear();
+        msg.actuator_status.resize(self.names.len(), status);
+    }
+
+    /// The simulated angular velocity (rad/s) and radius (m) of the configured wheel `name`
+    /// (looked up first at index `i`), as [`WheelMap::wheel_state`] gives them.
+    pub fn simulated(&self, st: &PlantState, i: usize, name: &str) -> Option<(f64, f64)> {
+        let k = self.wheel_at(i, name)?;
+        Some((st.wheels.get(k).map_or(0.0, |w| w.omega_rad_s), st.radius_m))
     }
 }
 

@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use super::ground::{ground_soil, Ground, GroundSpec};
 use super::output::{Emit, Output, Plots};
-use super::recorded::{source_name, Comparisons, Recorded};
+use super::recorded::{source_name, Comparisons, Recorded, Simulated};
 use super::report::*;
 use super::schedule::{Event, Schedule};
 use super::wheel_watch::RecordedWatch;
@@ -36,6 +36,8 @@ pub struct Engine {
     sim: Box<dyn CandidateSimulator>,
     controller: Controller,
     wheels: WheelMap,
+    /// The simulated wheel_state, rebuilt in place at each publication.
+    sim_wheel_state: WheelState,
     plant: Option<Plant>,
     ground: Option<Ground>,
     bag_start_ns: u64,
@@ -98,6 +100,7 @@ impl Engine {
             sim,
             controller,
             wheels,
+            sim_wheel_state: WheelState::default(),
             plant: None,
             ground: None,
             bag_start_ns,
@@ -163,17 +166,19 @@ impl Engine {
 
     /// Compares the recorded messages stamped before `before_ns`.
     fn flush_pending(&mut self, before_ns: u64) {
-        while let Some((t_ns, p)) = self.recorded.pop_before(before_ns) {
+        while let Some((t_ns, p, topic)) = self.recorded.pop_before(before_ns) {
             let t = self.secs(t_ns);
             match p {
-                Recorded::WheelState(m, topic) => {
-                    let sim = self.simulated_wheel_state();
+                Recorded::WheelState(m) => {
+                    let sim = self.plant.as_ref().map(|p| Simulated {
+                        wheels: &self.wheels,
+                        state: p.state(),
+                    });
                     self.recorded.wheel_state(t, &m, &topic, sim.as_ref());
+                    self.recorded.recycle(m);
                 }
-                Recorded::Reconfig(m, topic) => {
-                    self.recorded.reconfig(t, &m, &topic, self.commanded)
-                }
-                Recorded::Pwm(m, topic) => self.recorded.pwm(&m, &topic, self.last_pwm.as_ref()),
+                Recorded::Reconfig(m) => self.recorded.reconfig(t, &m, &topic, self.commanded),
+                Recorded::Pwm(m) => self.recorded.pwm(&m, &topic, self.last_pwm.as_ref()),
             }
         }
     }
@@ -183,18 +188,16 @@ impl Engine {
         let Some(plant) = self.plant.as_mut() else {
             return Ok(());
         };
-        let st = match plant.step() {
-            Ok(st) => st.clone(),
-            Err(e) => {
-                // The plant cannot go on (tip-over, divergence): the replay goes on without it
-                // and the report says where and why.
-                let why = e.to_string();
-                self.close_stuck(t, t, format!("plant stopped: {why}"));
-                self.plant_stopped = Some((t, why));
-                self.schedule.plant_stopped();
-                return Ok(());
-            }
-        };
+        if let Err(e) = plant.step() {
+            // The plant cannot go on (tip-over, divergence): the replay goes on without it
+            // and the report says where and why.
+            let why = e.to_string();
+            self.close_stuck(t, t, format!("plant stopped: {why}"));
+            self.plant_stopped = Some((t, why));
+            self.schedule.plant_stopped();
+            return Ok(());
+        }
+        let st = plant.state();
         self.schedule.stepped();
         let dt = self.cfg.dt_s;
         if st.actuator == ActuatorStatus::Moving {
@@ -231,25 +234,25 @@ impl Engine {
         }
     }
 
-    /// A simulated WheelState of every configured wheel from the plant (the adapter's
-    /// builder).
-    fn simulated_wheel_state(&self) -> Option<WheelState> {
-        let plant = self.plant.as_ref()?;
-        Some(
-            self.wheels
-                .wheel_state(plant.state(), self.now_ns, &self.cfg.params.frame_id),
-        )
-    }
-
+    /// Publishes the simulated WheelState of every configured wheel from the plant (the
+    /// adapter's builder, into the engine's buffer).
     fn publish_wheel_state(&mut self, out: &mut dyn Emit) -> Result<()> {
-        let Some(ws) = self.simulated_wheel_state() else {
+        let Some(plant) = self.plant.as_ref() else {
             return Ok(());
         };
+        self.wheels.fill_wheel_state(
+            plant.state(),
+            self.now_ns,
+            &self.cfg.params.frame_id,
+            &mut self.sim_wheel_state,
+        );
         if !self.cfg.use_recorded_wheel_state {
-            let s = self.controller.on_wheel_state(self.now_ns, &ws);
+            let s = self
+                .controller
+                .on_wheel_state(self.now_ns, &self.sim_wheel_state);
             self.handle(s, out)?;
         }
-        out.emit(self.now_ns, Output::WheelState(ws))
+        out.emit(self.now_ns, Output::WheelState(&self.sim_wheel_state))
     }
 
     fn publish_plant_state(&mut self, out: &mut dyn Emit) -> Result<()> {
@@ -259,12 +262,15 @@ impl Engine {
         let st = plant.state();
         let t = self.secs(self.now_ns);
         let w = &st.wheels;
-        let msg = io::plant_state(
-            plant,
-            &|x| ground.height(x),
-            self.now_ns,
-            &self.cfg.params.frame_id,
-        );
+        // Only the output bag reads the message.
+        let msg = out.wants_messages().then(|| {
+            io::plant_state(
+                plant,
+                &|x| ground.height(x),
+                self.now_ns,
+                &self.cfg.params.frame_id,
+            )
+        });
         let p = &mut self.plots;
         if let Some(f) = w.get(2) {
             p.ground.push(f.centre_m[0], ground.height(f.centre_m[0]));
@@ -278,15 +284,20 @@ impl Engine {
         p.radius.push(t, st.radius_m);
         p.width.push(t, st.width_m);
         p.power.push(t, st.power_w);
-        out.emit(self.now_ns, Output::PlantState(Box::new(msg)))
+        match &msg {
+            Some(m) => out.emit(self.now_ns, Output::PlantState(m)),
+            None => Ok(()),
+        }
     }
 
     /// Handles a controller step: commands to the plant, outputs to the bag, requests run
     /// synchronously (their results may produce further steps).
     fn handle(&mut self, step: Step, out: &mut dyn Emit) -> Result<()> {
-        let mut queue = VecDeque::from([step]);
+        // Steps in order: this one, then those its requests produce (queued only then).
+        let mut queue = VecDeque::new();
+        let mut first = Some(step);
         let mut rounds = 0;
-        while let Some(step) = queue.pop_front() {
+        while let Some(step) = first.take().or_else(|| queue.pop_front()) {
             rounds += 1;
             if rounds > 16 {
                 self.warn("controller kept requesting simulations; stopped after 16 rounds");
@@ -309,11 +320,11 @@ impl Engine {
             }
             if let Some(Ok(rc)) = guarded {
                 self.on_reconfig(&rc);
-                out.emit(self.now_ns, Output::WheelReconfig(rc))?;
+                out.emit(self.now_ns, Output::WheelReconfig(&rc))?;
             }
             if let Some(pwm) = step.pwm {
                 self.apply_pwm(&pwm);
-                out.emit(self.now_ns, Output::PwmSetpoint(pwm.clone()))?;
+                out.emit(self.now_ns, Output::PwmSetpoint(&pwm))?;
                 self.last_pwm = Some(pwm);
             }
             for req in step.requests {
@@ -455,6 +466,10 @@ impl Engine {
                 let st = plant.state();
                 let r = st.radius_m;
                 let (rear, front) = (st.wheels[0].centre_m[0], st.wheels[2].centre_m[0]);
+                // The spec last applied changes nothing ([`Ground::apply`]).
+                if *ground.current() == spec {
+                    return Ok(());
+                }
                 let mut next = ground.clone();
                 if !next.apply(&spec, rear, front + 0.5 * r) {
                     return Ok(());
@@ -526,10 +541,7 @@ impl Engine {
                 self.initial_radius_m = *r;
             }
         }
-        self.recorded.push(
-            t_ns,
-            Recorded::WheelState(Box::new(msg.clone()), topic.to_string()),
-        );
+        self.recorded.push_wheel_state(t_ns, msg, topic);
         if self.cfg.use_recorded_wheel_state {
             let s = self.controller.on_wheel_state(t_ns, msg);
             self.handle(s, out)?;
@@ -539,18 +551,14 @@ impl Engine {
 
     /// A recorded wheel_reconfig, compared with the replay's commanded decision.
     pub fn on_recorded_reconfig(&mut self, t_ns: u64, msg: &WheelReconfig, topic: &str) {
-        self.recorded.push(
-            t_ns,
-            Recorded::Reconfig(Box::new(msg.clone()), topic.to_string()),
-        );
+        self.recorded
+            .push(t_ns, Recorded::Reconfig(Box::new(msg.clone())), topic);
     }
 
     /// A recorded pwm_setpoint, compared wheel by wheel with the replay's latest one.
     pub fn on_recorded_pwm(&mut self, t_ns: u64, msg: &PwmSetpoint, topic: &str) {
-        self.recorded.push(
-            t_ns,
-            Recorded::Pwm(Box::new(msg.clone()), topic.to_string()),
-        );
+        self.recorded
+            .push(t_ns, Recorded::Pwm(Box::new(msg.clone())), topic);
     }
 
     /// Finishes at `end_ns` (events up to it are run) and builds the report.

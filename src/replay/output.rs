@@ -10,18 +10,25 @@ use crate::msgs::{PlantState as PlantStateMsg, PwmSetpoint, WheelReconfig, Wheel
 /// Points kept per plot series.
 const PLOT_POINTS: usize = 4000;
 
-/// A simulated message on its way to the output bag.
-#[derive(Debug, Clone)]
-pub enum Output {
-    WheelState(WheelState),
-    WheelReconfig(WheelReconfig),
-    PwmSetpoint(PwmSetpoint),
-    PlantState(Box<PlantStateMsg>),
+/// A simulated message on its way to the output bag (borrowed: the sink encodes it, the
+/// engine keeps its buffers).
+#[derive(Debug, Clone, Copy)]
+pub enum Output<'a> {
+    WheelState(&'a WheelState),
+    WheelReconfig(&'a WheelReconfig),
+    PwmSetpoint(&'a PwmSetpoint),
+    PlantState(&'a PlantStateMsg),
 }
 
 /// Where simulated messages go (the output bag).
 pub trait Emit {
-    fn emit(&mut self, log_time_ns: u64, out: Output) -> Result<()>;
+    fn emit(&mut self, log_time_ns: u64, out: Output<'_>) -> Result<()>;
+
+    /// Whether emitted messages go anywhere; when not, the engine need not build the
+    /// messages only the sink reads (`plant_state`).
+    fn wants_messages(&self) -> bool {
+        true
+    }
 }
 
 /// Series for the plots, each decimated to a fixed size.

@@ -4,12 +4,18 @@
 //! differing, and the recorded wheel state's divergences, [`RecordedWatch`]).
 
 use std::collections::VecDeque;
+use std::sync::Arc;
 
 use super::report::{
     DecisionDifference, PwmComparison, ReconfigComparison, RecordedComparison, WheelStateComparison,
 };
 use super::wheel_watch::RecordedWatch;
 use crate::msgs::{PwmSetpoint, WheelReconfig, WheelState};
+use crate::plant::io::WheelMap;
+use crate::plant::PlantState;
+
+/// Recorded messages kept for reuse (more are waiting only after a long gap in the events).
+const SPARE_MESSAGES: usize = 8;
 
 #[derive(Debug, Default, Clone)]
 struct Rms {
@@ -35,11 +41,18 @@ impl Rms {
     }
 }
 
-/// A recorded message to compare with the replay, and its topic.
+/// A recorded message to compare with the replay.
 pub(super) enum Recorded {
-    WheelState(Box<WheelState>, String),
-    Reconfig(Box<WheelReconfig>, String),
-    Pwm(Box<PwmSetpoint>, String),
+    WheelState(Box<WheelState>),
+    Reconfig(Box<WheelReconfig>),
+    Pwm(Box<PwmSetpoint>),
+}
+
+/// The simulated plant's wheels as its `wheel_state` reports them
+/// ([`WheelMap::wheel_state`]), read without building the message.
+pub(super) struct Simulated<'a> {
+    pub wheels: &'a WheelMap,
+    pub state: &'a PlantState,
 }
 
 /// The name of a `WheelReconfig.source` code.
@@ -56,7 +69,11 @@ pub(super) fn source_name(source: u8) -> String {
 
 /// The recorded messages waiting and the comparisons so far.
 pub(super) struct Comparisons {
-    pending: VecDeque<(u64, Recorded)>,
+    pending: VecDeque<(u64, Recorded, Arc<str>)>,
+    /// Topic names seen (each kept once).
+    topics: Vec<Arc<str>>,
+    /// Compared wheel_state messages, for reuse of their buffers.
+    spare: Vec<Box<WheelState>>,
     reconfig: Option<ReconfigComparison>,
     pwm: Option<(PwmComparison, Rms)>,
     ws: Option<(WheelStateComparison, Rms, Rms)>,
@@ -68,6 +85,8 @@ impl Comparisons {
     pub(super) fn new(watch: RecordedWatch) -> Comparisons {
         Comparisons {
             pending: VecDeque::new(),
+            topics: Vec::new(),
+            spare: Vec::new(),
             reconfig: None,
             pwm: None,
             ws: None,
@@ -75,13 +94,37 @@ impl Comparisons {
         }
     }
 
-    /// Queues a recorded message logged at `t_ns`.
-    pub(super) fn push(&mut self, t_ns: u64, m: Recorded) {
-        self.pending.push_back((t_ns, m));
+    fn topic(&mut self, topic: &str) -> Arc<str> {
+        if let Some(t) = self.topics.iter().find(|t| ***t == *topic) {
+            return t.clone();
+        }
+        let t: Arc<str> = Arc::from(topic);
+        self.topics.push(t.clone());
+        t
     }
 
-    /// The oldest queued message logged before `before_ns`.
-    pub(super) fn pop_before(&mut self, before_ns: u64) -> Option<(u64, Recorded)> {
+    /// Queues a recorded message logged at `t_ns` on `topic`.
+    pub(super) fn push(&mut self, t_ns: u64, m: Recorded, topic: &str) {
+        let topic = self.topic(topic);
+        self.pending.push_back((t_ns, m, topic));
+    }
+
+    /// Queues a copy of a recorded wheel_state (in the buffers of one compared before).
+    pub(super) fn push_wheel_state(&mut self, t_ns: u64, msg: &WheelState, topic: &str) {
+        let mut m = self.spare.pop().unwrap_or_default();
+        m.assign_from(msg);
+        self.push(t_ns, Recorded::WheelState(m), topic);
+    }
+
+    /// A compared wheel_state whose buffers the next one may use.
+    pub(super) fn recycle(&mut self, m: Box<WheelState>) {
+        if self.spare.len() < SPARE_MESSAGES {
+            self.spare.push(m);
+        }
+    }
+
+    /// The oldest queued message logged before `before_ns`, and its topic.
+    pub(super) fn pop_before(&mut self, before_ns: u64) -> Option<(u64, Recorded, Arc<str>)> {
         if self.pending.front().is_some_and(|p| p.0 < before_ns) {
             self.pending.pop_front()
         } else {
@@ -95,7 +138,7 @@ impl Comparisons {
         t: f64,
         msg: &WheelState,
         topic: &str,
-        sim: Option<&WheelState>,
+        sim: Option<&Simulated<'_>>,
     ) {
         let (mut worst_r, mut worst_w) = (None::<f64>, None::<f64>);
         let (cmp, om, rad) = self.ws.get_or_insert_with(|| {
@@ -111,18 +154,17 @@ impl Comparisons {
         cmp.recorded_messages += 1;
         if let Some(sim) = sim {
             for (i, n) in msg.name.iter().enumerate() {
-                let Some(k) = sim.name.iter().position(|m| m == n) else {
+                let Some((omega, radius)) = sim.wheels.simulated(sim.state, i, n) else {
                     continue;
                 };
-                if let (Some(a), Some(b)) = (
-                    msg.angular_velocity_rad_s.get(i),
-                    sim.angular_velocity_rad_s.get(k),
-                ) {
+                if let Some(a) = msg.angular_velocity_rad_s.get(i) {
+                    let b = omega;
                     om.add(a - b);
                     cmp.compared_values += 1;
                     worst_w = Some(worst_w.unwrap_or(0.0).max((a - b).abs()));
                 }
-                if let (Some(a), Some(b)) = (msg.radius_m.get(i), sim.radius_m.get(k)) {
+                if let Some(a) = msg.radius_m.get(i) {
+                    let b = radius;
                     rad.add(a - b);
                     worst_r = Some(worst_r.unwrap_or(0.0).max((a - b).abs()));
                 }

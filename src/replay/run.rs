@@ -13,7 +13,7 @@ use std::sync::Arc;
 use super::report::{ChannelReport, ReplayReport};
 use super::sink::Sink;
 use super::{Engine, Finished, ReplayConfig};
-use crate::bag::{BagReader, ChannelInfo};
+use crate::bag::{BagMessage, BagReader, ChannelInfo};
 use crate::error::{Error, Result};
 use crate::msgs::{PwmSetpoint, RosMessage, TerrainClass, WheelReconfig, WheelState};
 use crate::table::{CandidateSimulator, Table};
@@ -291,7 +291,19 @@ pub fn replay(
     let mut last_t: Option<u64> = None;
     let mut read = 0u64;
     let mut table_sim = Some((table.clone(), sim));
-    while let Some(m) = reader.next_message()? {
+    // The hot message types decode into these (their buffers reused).
+    let mut terrain_buf = TerrainClass::default();
+    let mut wheel_state_buf = WheelState::default();
+    // The message of the previous round, its buffer handed back before the next read.
+    let mut held: Option<BagMessage> = None;
+    loop {
+        if let Some(old) = held.take() {
+            reader.recycle(old);
+        }
+        let Some(msg) = reader.next_message()? else {
+            break;
+        };
+        let m = &*held.insert(msg);
         read += 1;
         if read.is_multiple_of(4096) {
             bar.set_position(read);
@@ -353,12 +365,14 @@ pub fn replay(
             continue;
         };
         match role {
-            Role::Terrain => match m.decode::<TerrainClass>() {
-                Ok(msg) => e.on_terrain(m.log_time_ns, &msg, &mut sink)?,
+            Role::Terrain => match m.decode_into(&mut terrain_buf) {
+                Ok(()) => e.on_terrain(m.log_time_ns, &terrain_buf, &mut sink)?,
                 Err(err) => bad(err, rep),
             },
-            Role::WheelState => match m.decode::<WheelState>() {
-                Ok(msg) => e.on_recorded_wheel_state(m.log_time_ns, &msg, topic, &mut sink)?,
+            Role::WheelState => match m.decode_into(&mut wheel_state_buf) {
+                Ok(()) => {
+                    e.on_recorded_wheel_state(m.log_time_ns, &wheel_state_buf, topic, &mut sink)?
+                }
                 Err(err) => bad(err, rep),
             },
             Role::Reconfig => match m.decode::<WheelReconfig>() {

@@ -142,18 +142,22 @@ impl Sink {
 }
 
 impl Emit for Sink {
-    fn emit(&mut self, t: u64, out: Output) -> Result<()> {
+    fn wants_messages(&self) -> bool {
+        self.writer.is_some() && self.sim.is_some()
+    }
+
+    fn emit(&mut self, t: u64, out: Output<'_>) -> Result<()> {
         let (Some(w), Some(ids)) = (self.writer.as_mut(), self.sim) else {
             return Ok(());
         };
         match out {
-            Output::WheelState(m) => w.write(ids[0], t, &m)?,
-            Output::WheelReconfig(m) => w.write(ids[1], t, &m)?,
-            Output::PwmSetpoint(m) => w.write(ids[2], t, &m)?,
+            Output::WheelState(m) => w.write(ids[0], t, m)?,
+            Output::WheelReconfig(m) => w.write(ids[1], t, m)?,
+            Output::PwmSetpoint(m) => w.write(ids[2], t, m)?,
             Output::PlantState(m) => {
-                w.write(ids[3], t, m.as_ref())?;
+                w.write(ids[3], t, m)?;
                 if let Some((v, scene)) = self.viz.as_mut() {
-                    let (markers, tf) = scene.frame(&m, t);
+                    let (markers, tf) = scene.frame(m, t);
                     w.write(v[0], t, &markers)?;
                     w.write(v[1], t, &tf)?;
                     self.written += 2;
