@@ -152,10 +152,7 @@ impl Soil {
 
     /// All built-in soils, validated.
     pub fn builtins() -> Result<Vec<Soil>> {
-        BUILTIN
-            .iter()
-            .map(|(name, _)| Soil::builtin(name))
-            .collect()
+        BUILTIN.iter().map(|(name, _)| Soil::builtin(name)).collect()
     }
 
     /// A built-in soil by name (`dry_sand`, `sandy_loam`, `clayey_soil`, `mars_simulant`).
