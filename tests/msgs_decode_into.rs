@@ -241,3 +241,13 @@ fn reused_wheel_state_equals_a_clone() {
         assert_eq!(format!("{buf:?}"), format!("{s:?}"));
     }
 }
+
+#[test]
+fn reused_terrain_class_equals_a_clone() {
+    let all = terrains();
+    let mut buf = TerrainClass::default();
+    for t in all.iter().chain(all.iter().rev()) {
+        buf.assign_from(t);
+        assert_eq!(&buf, t);
+    }
+}

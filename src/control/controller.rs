@@ -146,6 +146,8 @@ pub struct Controller {
     stats: Stats,
     decision: Option<Decision>,
     name_index: HashMap<String, usize>,
+    /// [`Cell::key`] of every table cell, by index (made once).
+    cell_keys: Vec<String>,
     /// Expected (torque, ω) per (soil, cell terrain, radius): one equilibrium solve each.
     loads: HashMap<(String, String, u64), (f64, f64)>,
 }
@@ -168,6 +170,7 @@ impl Controller {
             .enumerate()
             .map(|(i, s)| (s.clone(), i))
             .collect();
+        let cell_keys = table.cells.iter().map(Cell::key).collect();
         Ok(Controller {
             cache: OnDemand::new(params.cache_size),
             p: params,
@@ -187,6 +190,7 @@ impl Controller {
             stats: Stats::default(),
             decision: None,
             name_index,
+            cell_keys,
             loads: HashMap::new(),
         })
     }
@@ -265,7 +269,10 @@ impl Controller {
         };
         self.stats.terrain_accepted += 1;
         self.last_terrain_ns = now_ns;
-        self.last_terrain = Some(msg.clone());
+        match self.last_terrain.as_mut() {
+            Some(last) => last.assign_from(msg),
+            None => self.last_terrain = Some(msg.clone()),
+        }
         if self.hold == Hold::StaleTerrain {
             self.hold = Hold::None;
         }
@@ -527,13 +534,21 @@ impl Controller {
     ) -> Option<Target> {
         let previous = self.current.as_ref().and_then(|c| c.table_cell);
         let table = Arc::clone(&self.table);
-        let decision = super::decide::from_table(
+        let keys = &self.cell_keys;
+        let decision = super::decide::from_table_with(
             &table,
             &soil.name,
             msg.slope_deg,
             msg.obstacle_height_m,
             previous,
             self.p.hysteresis,
+            |i, cell| {
+                let key = match keys.get(i) {
+                    Some(k) => std::borrow::Cow::Borrowed(k.as_str()),
+                    None => std::borrow::Cow::Owned(cell.key()),
+                };
+                format!("table: {key} (confidence {:.2})", msg.confidence)
+            },
         );
         let miss = match decision {
             TableDecision::Choose {
@@ -542,7 +557,6 @@ impl Controller {
                 reason,
             } => {
                 let c = table.cells.get(cell)?;
-                let reason = format!("{reason} (confidence {:.2})", msg.confidence);
                 return self.target_from(
                     c,
                     candidate,
@@ -650,7 +664,11 @@ impl Controller {
             TerrainKind::Slope { slope_deg } => slope_deg,
             _ => 0.0,
         };
-        let terrain_key = cell.key();
+        // A table cell's key is kept; an on-demand cell's is made.
+        let terrain_key = match table_cell.and_then(|i| self.cell_keys.get(i)) {
+            Some(k) => k.clone(),
+            None => cell.key(),
+        };
         let key = (soil.name.clone(), terrain_key.clone(), c.radius_m.to_bits());
         let (torque_nm, omega_rad_s) = match self.loads.get(&key) {
             Some(v) => *v,

@@ -29,6 +29,28 @@ pub fn from_table(
     previous: Option<usize>,
     hold: f64,
 ) -> TableDecision {
+    from_table_with(
+        table,
+        soil,
+        slope_deg,
+        obstacle_m,
+        previous,
+        hold,
+        |_, cell| format!("table: {}", cell.key()),
+    )
+}
+
+/// [`from_table`] with the reason of a choice made by `reason` from the chosen cell (index
+/// and cell), so a caller that keeps the cells' keys does not format them per query.
+pub fn from_table_with(
+    table: &Table,
+    soil: &str,
+    slope_deg: f64,
+    obstacle_m: f64,
+    previous: Option<usize>,
+    hold: f64,
+    reason: impl FnOnce(usize, &Cell) -> String,
+) -> TableDecision {
     let q = Query {
         soil,
         slope_deg,
@@ -39,7 +61,7 @@ pub fn from_table(
             Some(cell) => TableDecision::Choose {
                 cell: hit.cell,
                 candidate: hit.candidate,
-                reason: format!("table: {}", cell.key()),
+                reason: reason(hit.cell, cell),
             },
             None => TableDecision::Miss(Miss::UnknownSoil(soil.to_string())),
         },

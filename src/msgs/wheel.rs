@@ -42,6 +42,48 @@ pub struct TerrainClass {
     pub soil_parameters: SoilParameters,
 }
 
+impl TerrainClass {
+    /// Makes `self` equal to `src`, reusing its strings.
+    pub fn assign_from(&mut self, src: &TerrainClass) {
+        let TerrainClass {
+            header,
+            soil,
+            confidence,
+            slope_deg,
+            obstacle_height_m,
+            has_soil_parameters,
+            soil_parameters,
+        } = src;
+        self.header.stamp = header.stamp;
+        self.header.frame_id.clone_from(&header.frame_id);
+        self.soil.clone_from(soil);
+        self.confidence = *confidence;
+        self.slope_deg = *slope_deg;
+        self.obstacle_height_m = *obstacle_height_m;
+        self.has_soil_parameters = *has_soil_parameters;
+        let SoilParameters {
+            header: sh,
+            n,
+            kc,
+            kphi,
+            cohesion_pa,
+            friction_angle_deg,
+            shear_modulus_m,
+            unit_weight_n_m3,
+        } = soil_parameters;
+        let p = &mut self.soil_parameters;
+        p.header.stamp = sh.stamp;
+        p.header.frame_id.clone_from(&sh.frame_id);
+        p.n = *n;
+        p.kc = *kc;
+        p.kphi = *kphi;
+        p.cohesion_pa = *cohesion_pa;
+        p.friction_angle_deg = *friction_angle_deg;
+        p.shear_modulus_m = *shear_modulus_m;
+        p.unit_weight_n_m3 = *unit_weight_n_m3;
+    }
+}
+
 /// `wheel_reconfig_msgs/msg/WheelState`: arrays have one entry per `name`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct WheelState {
