@@ -72,7 +72,9 @@ pub(super) struct Comparisons {
     pending: VecDeque<(u64, Recorded, Arc<str>)>,
     /// Topic names seen (each kept once).
     topics: Vec<Arc<str>>,
-    /// Compared wheel_state messages, for reuse of their buffers.
+    /// Compared wheel_state messages, for reuse of their buffers (boxed as the queue holds
+    /// them, so one moves back into the queue without a new allocation).
+    #[allow(clippy::vec_box)]
     spare: Vec<Box<WheelState>>,
     reconfig: Option<ReconfigComparison>,
     pwm: Option<(PwmComparison, Rms)>,
