@@ -146,6 +146,8 @@ pub struct Controller {
     stats: Stats,
     decision: Option<Decision>,
     name_index: HashMap<String, usize>,
+    /// [`Cell::key`] of every table cell, by index (made once).
+    cell_keys: Vec<String>,
     /// Expected (torque, ω) per (soil, cell terrain, radius): one equilibrium solve each.
     loads: HashMap<(String, String, u64), (f64, f64)>,
 }
@@ -168,6 +170,7 @@ impl Controller {
             .enumerate()
             .map(|(i, s)| (s.clone(), i))
             .collect();
+        let cell_keys = table.cells.iter().map(Cell::key).collect();
         Ok(Controller {
             cache: OnDemand::new(params.cache_size),
             p: params,
@@ -187,6 +190,7 @@ impl Controller {
             stats: Stats::default(),
             decision: None,
             name_index,
+            cell_keys,
             loads: HashMap::new(),
         })
     }
@@ -265,7 +269,10 @@ impl Controller {
         };
         self.stats.terrain_accepted += 1;
         self.last_terrain_ns = now_ns;
-        self.last_terrain = Some(msg.clone());
+        match self.last_terrain.as_mut() {
+            Some(last) => last.assign_from(msg),
+            None => self.last_terrain = Some(msg.clone()),
+        }
         if self.hold == Hold::StaleTerrain {
             self.hold = Hold::None;
         }
@@ -287,23 +294,25 @@ impl Controller {
             reject(self, &mut step, e.to_string());
             return step;
         }
-        let mut idx = Vec::with_capacity(msg.name.len());
-        for (i, n) in msg.name.iter().enumerate() {
-            match self.name_index.get(n) {
-                Some(k) => idx.push(*k),
-                None => {
-                    let reason = format!(
-                        "WheelState.name[{i}] = '{n}' is not a configured wheel ({})",
-                        self.p.wheel_names.join(", ")
-                    );
-                    reject(self, &mut step, reason);
-                    return step;
-                }
-            }
+        if let Some((i, n)) = msg
+            .name
+            .iter()
+            .enumerate()
+            .find(|(i, n)| self.wheel_index(*i, n).is_none())
+        {
+            let reason = format!(
+                "WheelState.name[{i}] = '{n}' is not a configured wheel ({})",
+                self.p.wheel_names.join(", ")
+            );
+            reject(self, &mut step, reason);
+            return step;
         }
         self.stats.wheel_state_accepted += 1;
         self.last_wheel_ns = now_ns;
-        for (i, k) in idx.into_iter().enumerate() {
+        for (i, n) in msg.name.iter().enumerate() {
+            let Some(k) = self.wheel_index(i, n) else {
+                continue;
+            };
             let m = WheelMeasure {
                 radius_m: msg.radius_m.get(i).copied().unwrap_or(0.0),
                 width_m: msg.width_m.get(i).copied().unwrap_or(0.0),
@@ -457,6 +466,14 @@ impl Controller {
         }
     }
 
+    /// The configured index of wheel `name`, looked up first at `i` (names are unique).
+    fn wheel_index(&self, i: usize, name: &str) -> Option<usize> {
+        if self.p.wheel_names.get(i).is_some_and(|n| n == name) {
+            return Some(i);
+        }
+        self.name_index.get(name).copied()
+    }
+
     fn faulted_wheels(&self) -> Vec<String> {
         self.wheels
             .iter()
@@ -517,13 +534,21 @@ impl Controller {
     ) -> Option<Target> {
         let previous = self.current.as_ref().and_then(|c| c.table_cell);
         let table = Arc::clone(&self.table);
-        let decision = super::decide::from_table(
+        let keys = &self.cell_keys;
+        let decision = super::decide::from_table_with(
             &table,
             &soil.name,
             msg.slope_deg,
             msg.obstacle_height_m,
             previous,
             self.p.hysteresis,
+            |i, cell| {
+                let key = match keys.get(i) {
+                    Some(k) => std::borrow::Cow::Borrowed(k.as_str()),
+                    None => std::borrow::Cow::Owned(cell.key()),
+                };
+                format!("table: {key} (confidence {:.2})", msg.confidence)
+            },
         );
         let miss = match decision {
             TableDecision::Choose {
@@ -532,7 +557,6 @@ impl Controller {
                 reason,
             } => {
                 let c = table.cells.get(cell)?;
-                let reason = format!("{reason} (confidence {:.2})", msg.confidence);
                 return self.target_from(
                     c,
                     candidate,
@@ -640,7 +664,12 @@ impl Controller {
             TerrainKind::Slope { slope_deg } => slope_deg,
             _ => 0.0,
         };
-        let key = (soil.name.clone(), cell.key(), c.radius_m.to_bits());
+        // A table cell's key is kept; an on-demand cell's is made.
+        let terrain_key = match table_cell.and_then(|i| self.cell_keys.get(i)) {
+            Some(k) => k.clone(),
+            None => cell.key(),
+        };
+        let key = (soil.name.clone(), terrain_key.clone(), c.radius_m.to_bits());
         let (torque_nm, omega_rad_s) = match self.loads.get(&key) {
             Some(v) => *v,
             None => {
@@ -654,7 +683,7 @@ impl Controller {
         };
         Some(Target {
             candidate: c,
-            terrain_key: cell.key(),
+            terrain_key,
             table_cell,
             source,
             metrics,
@@ -692,18 +721,19 @@ impl Controller {
         if !due {
             return;
         }
-        let target = p.target.clone();
         let changed = self
             .current
             .as_ref()
-            .map(|c| !same_size(&c.candidate, &target.candidate, 1e-9))
+            .map(|c| !same_size(&c.candidate, &p.target.candidate, 1e-9))
             .unwrap_or(true);
         if changed {
+            let target = p.target.clone();
             self.command(now_ns, target, step);
         } else if let Some(cur) = self.current.as_ref() {
             // Same wheel size: no new command, but the decision (and its reason) is recorded
             // for /diagnostics and the expectations follow the new cell.
-            if cur.terrain_key != target.terrain_key || cur.source != target.source {
+            if cur.terrain_key != p.target.terrain_key || cur.source != p.target.source {
+                let target = p.target.clone();
                 let reason = format!("{} (same wheel size, not re-sent)", target.reason);
                 self.record(
                     now_ns,
