@@ -246,12 +246,15 @@ pub struct ContactCache {
     pub tables: TableSet,
     /// The state the last step ended in and its kinematics (the next step starts there).
     pub kinematics: Option<(DynState, Kinematics)>,
+    /// Where on the terrain each wheel's ground search started last ([`Terrain::closest_from`]).
+    pub ground: [usize; 3],
 }
 
 impl ContactCache {
     /// The plant's terrain changed: its soil indices are new.
     pub fn new_terrain(&mut self) {
         self.tables = TableSet::default();
+        self.ground = [0; 3];
     }
 }
 
@@ -439,10 +442,11 @@ impl Dynamics {
         shear_m: f64,
         dt: f64,
         cache: &mut SlipJacobian,
+        ground_hint: &mut usize,
         tables: Option<&mut TableSet>,
     ) -> Result<(WheelContact, ContactJac)> {
         let r = wheel.radius_m;
-        let g = terrain.closest(centre, r * 1.05);
+        let g = terrain.closest_from(centre, r * 1.05, ground_hint);
         let n = g.normal;
         let t = Vector2::new(n.y, -n.x);
         let v_t = t.dot(&vel);
@@ -676,6 +680,7 @@ impl Dynamics {
                     s.shear_m[i],
                     dt,
                     &mut scratch,
+                    &mut 0,
                     None,
                 )?
                 .0;
@@ -709,6 +714,7 @@ impl Dynamics {
             jacobians,
             tables,
             kinematics,
+            ground,
         } = cache;
         tables.begin_step(wheel);
         let mut contacts = [WheelContact::NONE; 3];
@@ -723,6 +729,7 @@ impl Dynamics {
                 s.shear_m[i],
                 dt,
                 &mut jacobians[i],
+                &mut ground[i],
                 Some(tables),
             )?;
             contacts[i] = c;

@@ -407,11 +407,48 @@ impl Terrain {
 
     /// Closest ground point to `centre` among the ground within `reach` of it in x.
     pub fn closest(&self, centre: Vector2<f64>, reach: f64) -> GroundContact {
-        let lo = self
+        let mut from = self
             .pts
             .partition_point(|p| p.x < centre.x - reach)
             .saturating_sub(1);
-        let hi = (self.pts.partition_point(|p| p.x <= centre.x + reach) + 1).min(self.pts.len());
+        self.closest_from(centre, reach, &mut from)
+    }
+
+    /// [`Terrain::closest`] for a point that moves a little between calls: `from` is the
+    /// first vertex of the window the last call used (any index is valid; near the answer,
+    /// the window is found by a short walk instead of two searches). Updated on return.
+    pub fn closest_from(
+        &self,
+        centre: Vector2<f64>,
+        reach: f64,
+        from: &mut usize,
+    ) -> GroundContact {
+        let pts = &self.pts;
+        let n = pts.len();
+        let (x_lo, x_hi) = (centre.x - reach, centre.x + reach);
+        // lo: the last vertex left of x − reach (or the first vertex).
+        let mut lo = (*from).min(n.saturating_sub(1));
+        let mut walked = false;
+        for _ in 0..16 {
+            if lo + 1 < n && pts[lo + 1].x < x_lo {
+                lo += 1;
+            } else if lo > 0 && pts[lo].x >= x_lo {
+                lo -= 1;
+            } else {
+                walked = true;
+                break;
+            }
+        }
+        if !walked {
+            lo = pts.partition_point(|p| p.x < x_lo).saturating_sub(1);
+        }
+        *from = lo;
+        // hi: one past the first vertex right of x + reach.
+        let mut hi = lo;
+        while hi < n && pts[hi].x <= x_hi {
+            hi += 1;
+        }
+        let hi = (hi + 1).min(n);
         let flat = |x: f64| {
             let p = Vector2::new(x, self.height(x));
             GroundContact {
@@ -482,4 +519,39 @@ pub fn line_of_nth(text: &str, key: &str, n: usize) -> Option<usize> {
         .filter(|(_, l)| l.contains(&pat))
         .nth(n)
         .map(|(i, _)| i + 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+        /// From any starting vertex, the walked window gives what the searched one gives, bit
+        /// for bit, and leaves the start where a search would put it.
+        #[test]
+        fn a_search_from_any_start_finds_the_same_ground(
+            ys in proptest::collection::vec(-0.3f64..0.3, 2..80),
+            dx in 0.002f64..0.08,
+            cx in -0.5f64..4.0,
+            cy in -0.2f64..0.6,
+            reach in 0.05f64..0.4,
+            start in 0usize..100,
+        ) {
+            let vertices: Vec<[f64; 2]> =
+                ys.iter().enumerate().map(|(i, &y)| [i as f64 * dx, y]).collect();
+            let soil = Soil::builtin("dry_sand").unwrap();
+            let t = Terrain::from_parts("test", &vertices, vec![(0.0, 10.0, soil)]).unwrap();
+            let c = Vector2::new(cx, cy);
+            let searched = t.closest(c, reach);
+            let mut from = start;
+            let walked = t.closest_from(c, reach, &mut from);
+            prop_assert_eq!(walked.point, searched.point);
+            prop_assert_eq!(walked.distance_m.to_bits(), searched.distance_m.to_bits());
+            prop_assert_eq!(walked.normal, searched.normal);
+            let lo = t.pts.partition_point(|p| p.x < cx - reach).saturating_sub(1);
+            prop_assert_eq!(from, lo);
+        }
+    }
 }
