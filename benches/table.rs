@@ -82,6 +82,9 @@ fn benches(c: &mut Criterion) {
         let (mut base, mut warm, mut cold, mut full) = (vec![], vec![], vec![], vec![]);
         for _ in 0..7 {
             base.push(baseline());
+            // Warm: the same soil decided just before (its tables filled and kept).
+            OnDemand::decide(sim.as_ref(), &grid, &cands, &soil, terrain, &|| false)
+                .expect("decide");
             let s = Instant::now();
             OnDemand::decide(sim.as_ref(), &grid, &cands, &soil, terrain, &|| false)
                 .expect("decide");

@@ -67,10 +67,11 @@ pub const SLIP_STEP: f64 = 0.01;
 /// Nodes along each side of a tile: storage is allocated a tile at a time, when first touched.
 const TILE: usize = 8;
 
-/// Tables kept in the shared cache (oldest dropped first). A table holds only the tiles its
-/// runs touched: about 0.4 KB per cell, a few hundred cells for a run on flat ground or a
-/// slope, a few thousand over a high bump (≈ 2 MB).
-const CACHE_CAPACITY: usize = 16;
+/// Tables kept in the shared cache (least recently used dropped first): room for the nine
+/// candidate wheels of on-demand decisions on two soils in turn, and the plant's own. A table
+/// holds only the tiles its runs touched: about 0.4 KB per cell, a few hundred cells for a
+/// run on flat ground or a slope, a few thousand over a high bump (≈ 2 MB).
+const CACHE_CAPACITY: usize = 24;
 
 /// One tile of grid nodes, each computed on first use.
 struct Tile([OnceLock<[f64; 3]>; TILE * TILE]);
@@ -191,8 +192,11 @@ impl ContactTable {
         // A poisoned lock only means another thread panicked while holding it; the list of
         // tables itself is always consistent.
         let mut list = cache.lock().unwrap_or_else(|p| p.into_inner());
-        if let Some(t) = list.iter().find(|t| t.key == key) {
-            return Arc::clone(t);
+        // Least recently used last out: a hit moves to the back.
+        if let Some(at) = list.iter().position(|t| t.key == key) {
+            let t = list.remove(at);
+            list.push(Arc::clone(&t));
+            return t;
         }
         let table = Arc::new(ContactTable::new(soil, wheel));
         if list.len() >= CACHE_CAPACITY {
