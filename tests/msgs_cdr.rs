@@ -4,8 +4,6 @@
 
 mod cli_support;
 
-use std::io::Write;
-use std::process::{Command, Stdio};
 use wheel_reconfig::msgs::*;
 
 /// Decodes a payload and says whether it equals the sample.
@@ -164,40 +162,12 @@ fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-fn unhex(s: &str) -> Vec<u8> {
-    (0..s.len())
-        .step_by(2)
-        .map(|i| u8::from_str_radix(&s[i..i + 2], 16).unwrap())
-        .collect()
-}
-
 fn python_encode(entries: &[Entry]) -> Vec<Vec<u8>> {
     let input: Vec<serde_json::Value> = entries
         .iter()
         .map(|e| serde_json::json!({"type": e.ros_type, "value": e.value}))
         .collect();
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/py/cdr_compare.py");
-    let mut child = Command::new("python3")
-        .arg(script)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("python3 must be installed (tests/requirements.txt)");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(serde_json::to_string(&input).unwrap().as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    let list: Vec<serde_json::Value> = cli_support::json_stdout(
-        &out,
-        "python rosbags encoder (install tests/requirements.txt)",
-    );
-    list.iter()
-        .map(|v| unhex(v["hex"].as_str().unwrap()))
-        .collect()
+    cli_support::rosbags_encode(&input)
 }
 
 #[test]

@@ -7,8 +7,6 @@
 
 mod cli_support;
 
-use std::io::Write;
-use std::process::{Command, Stdio};
 use wheel_reconfig::msgs::*;
 
 fn header(frame: &str) -> Header {
@@ -90,41 +88,13 @@ fn terrains() -> Vec<TerrainClass> {
     ]
 }
 
-fn unhex(s: &str) -> Vec<u8> {
-    (0..s.len())
-        .step_by(2)
-        .map(|i| u8::from_str_radix(&s[i..i + 2], 16).unwrap())
-        .collect()
-}
-
 /// Payloads of `values` as the Python `rosbags` encoder writes them (tests/py/cdr_compare.py).
 fn rosbags<T: RosMessage>(values: &[T]) -> Vec<Vec<u8>> {
     let input: Vec<serde_json::Value> = values
         .iter()
         .map(|v| serde_json::json!({"type": T::ros_type(), "value": v}))
         .collect();
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/py/cdr_compare.py");
-    let mut child = Command::new("python3")
-        .arg(script)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("python3 must be installed (tests/requirements.txt)");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(serde_json::to_string(&input).unwrap().as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    let list: Vec<serde_json::Value> = cli_support::json_stdout(
-        &out,
-        "python rosbags encoder (install tests/requirements.txt)",
-    );
-    list.iter()
-        .map(|v| unhex(v["hex"].as_str().unwrap()))
-        .collect()
+    cli_support::rosbags_encode(&input)
 }
 
 /// Decodes every rosbags payload of `values` into one reused buffer (that held the previous

@@ -2,8 +2,7 @@
 //! CDR byte for byte against the Python `rosbags` encoder with its own ROS 2 Jazzy
 //! definitions, both ways.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod cli_support;
 
 use wheel_reconfig::msgs::parameter::*;
 use wheel_reconfig::msgs::{decode_payload, encode_payload, RosMessage, Time};
@@ -83,39 +82,10 @@ fn rcl_interfaces_types_match_rosbags_byte_for_byte_both_ways() {
         }),
     ];
     let input: Vec<_> = entries.iter().map(|e| e.0.clone()).collect();
-    let mut child = Command::new("python3")
-        .arg(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/tests/py/cdr_compare.py"
-        ))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("python3 must be installed (tests/requirements.txt)");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(serde_json::to_string(&input).unwrap().as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success(),
-        "rosbags encoder failed (pip install -r tests/requirements.txt): {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let list: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(list.len(), entries.len());
-    for ((json, rust, decodes), py) in entries.iter().zip(&list) {
-        let hex: String = rust.iter().map(|b| format!("{b:02x}")).collect();
-        let py = py["hex"].as_str().unwrap();
-        assert_eq!(hex, py, "{}: Rust vs rosbags CDR", json["type"]);
-        let bytes: Vec<u8> = (0..py.len())
-            .step_by(2)
-            .map(|i| u8::from_str_radix(&py[i..i + 2], 16).unwrap())
-            .collect();
-        assert!(decodes(&bytes), "{}: rosbags bytes decode", json["type"]);
+    let payloads = cli_support::rosbags_encode(&input);
+    for ((json, rust, decodes), bytes) in entries.iter().zip(&payloads) {
+        assert_eq!(rust, bytes, "{}: Rust vs rosbags CDR", json["type"]);
+        assert!(decodes(bytes), "{}: rosbags bytes decode", json["type"]);
     }
 }
 

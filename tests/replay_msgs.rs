@@ -3,8 +3,6 @@
 
 mod cli_support;
 
-use std::io::Write;
-use std::process::{Command, Stdio};
 use wheel_reconfig::msgs::*;
 
 fn sample() -> PlantState {
@@ -45,30 +43,8 @@ fn plant_state_matches_rosbags_byte_for_byte() {
         .iter()
         .map(|s| serde_json::json!({"type": PlantState::ros_type(), "value": s}))
         .collect();
-    let mut child = Command::new("python3")
-        .arg(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/tests/py/cdr_compare.py"
-        ))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(serde_json::to_string(&input).unwrap().as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    let list: Vec<serde_json::Value> = cli_support::json_stdout(&out, "python rosbags encoder");
-    for (s, py) in samples.iter().zip(&list) {
-        let hex = py["hex"].as_str().unwrap();
-        let bytes: Vec<u8> = (0..hex.len())
-            .step_by(2)
-            .map(|i| u8::from_str_radix(&hex[i..i + 2], 16).unwrap())
-            .collect();
+    let payloads = cli_support::rosbags_encode(&input);
+    for (s, bytes) in samples.iter().zip(payloads) {
         assert_eq!(encode_payload(s).unwrap(), bytes);
         assert_eq!(&decode_payload::<PlantState>(&bytes).unwrap(), s);
     }

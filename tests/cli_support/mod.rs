@@ -55,3 +55,41 @@ pub fn shared_bags() -> Option<std::path::PathBuf> {
         None
     }
 }
+
+/// The CDR payloads the Python `rosbags` encoder (tests/py/cdr_compare.py) writes for
+/// `input`, a list of `{"type": ROS type, "value": message as JSON}`, in order.
+pub fn rosbags_encode(input: &[serde_json::Value]) -> Vec<Vec<u8>> {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/py/cdr_compare.py");
+    let mut child = Command::new("python3")
+        .arg(script)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("python3 must be installed (tests/requirements.txt)");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(serde_json::to_string(input).unwrap().as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let list: Vec<serde_json::Value> = json_stdout(
+        &out,
+        "python rosbags encoder (pip install -r tests/requirements.txt)",
+    );
+    assert_eq!(list.len(), input.len(), "one payload per message");
+    list.iter()
+        .map(|v| unhex(v["hex"].as_str().expect("hex payload")))
+        .collect()
+}
+
+/// Bytes of a hex string.
+pub fn unhex(s: &str) -> Vec<u8> {
+    (0..s.len())
+        .step_by(2)
+        .map(|i| u8::from_str_radix(&s[i..i + 2], 16).unwrap())
+        .collect()
+}
