@@ -294,46 +294,11 @@ impl ContactTable {
     /// Fx, Fz, T at entry angle `entry_rad` and slip `slip` (both held inside the grid), with
     /// their slip derivative.
     pub fn forces(&self, entry_rad: f64, slip: f64) -> TabulatedForces {
-        if entry_rad <= 0.0 {
-            return TabulatedForces {
-                forces: WheelForces::default(),
-                d_ds: [0.0; 3],
-                d_dentry: [0.0; 3],
-            };
-        }
-        let (i, t) = locate(entry_rad, 0.0, ENTRY_STEP_RAD, self.n_entry);
-        let (j, u) = locate(slip, -SLIP_LIMIT, SLIP_STEP, self.n_slip);
-        let (wt, dwt) = catmull_rom(t);
-        let (ws, dws) = catmull_rom(u);
-        let stencil = self.stencil(i, j);
-        let (mut f, mut d, mut dt) = ([0.0; 3], [0.0; 3], [0.0; 3]);
-        for (a, (wa, dwa)) in wt.iter().zip(&dwt).enumerate() {
-            let mut row = [0.0; 3];
-            let mut drow = [0.0; 3];
-            for (b, v) in stencil[4 * a..4 * a + 4].iter().enumerate() {
-                for k in 0..3 {
-                    row[k] += ws[b] * v[k];
-                    drow[k] += dws[b] * v[k];
-                }
-            }
-            for k in 0..3 {
-                f[k] += wa * row[k];
-                d[k] += wa * drow[k];
-                dt[k] += dwa * row[k];
-            }
-        }
+        let (f, d, dt) = self.interpolate(entry_rad, slip, true);
         TabulatedForces {
-            forces: WheelForces {
-                drawbar_pull_n: f[0],
-                vertical_n: f[1],
-                torque_nm: f[2],
-            },
-            d_ds: [d[0] / SLIP_STEP, d[1] / SLIP_STEP, d[2] / SLIP_STEP],
-            d_dentry: [
-                dt[0] / ENTRY_STEP_RAD,
-                dt[1] / ENTRY_STEP_RAD,
-                dt[2] / ENTRY_STEP_RAD,
-            ],
+            forces: f,
+            d_ds: d.map(|x| x / SLIP_STEP),
+            d_dentry: dt.map(|x| x / ENTRY_STEP_RAD),
         }
     }
 
@@ -346,35 +311,53 @@ impl ContactTable {
         slip: f64,
         with_slip_slope: bool,
     ) -> (WheelForces, Option<[f64; 3]>) {
-        if with_slip_slope || entry_rad <= 0.0 {
+        if with_slip_slope {
             let f = self.forces(entry_rad, slip);
-            return (f.forces, with_slip_slope.then_some(f.d_ds));
+            return (f.forces, Some(f.d_ds));
         }
-        let (i, t) = locate(entry_rad, 0.0, ENTRY_STEP_RAD, self.n_entry);
-        let (j, u) = locate(slip, -SLIP_LIMIT, SLIP_STEP, self.n_slip);
-        let wt = catmull_rom(t).0;
-        let ws = catmull_rom(u).0;
-        let stencil = self.stencil(i, j);
-        let mut f = [0.0; 3];
-        for (a, wa) in wt.iter().enumerate() {
-            let mut row = [0.0; 3];
-            for (b, v) in stencil[4 * a..4 * a + 4].iter().enumerate() {
+        (self.interpolate(entry_rad, slip, false).0, None)
+    }
+
+    /// The bicubic interpolant at (`entry_rad`, `slip`) and, when `slopes`, its derivatives
+    /// per grid step in slip and in entry angle (zeros otherwise).
+    fn interpolate(
+        &self,
+        entry_rad: f64,
+        slip: f64,
+        slopes: bool,
+    ) -> (WheelForces, [f64; 3], [f64; 3]) {
+        let (mut f, mut d, mut dt) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+        if entry_rad > 0.0 {
+            let (i, t) = locate(entry_rad, 0.0, ENTRY_STEP_RAD, self.n_entry);
+            let (j, u) = locate(slip, -SLIP_LIMIT, SLIP_STEP, self.n_slip);
+            let (wt, dwt) = catmull_rom(t);
+            let (ws, dws) = catmull_rom(u);
+            let stencil = self.stencil(i, j);
+            for (a, (wa, dwa)) in wt.iter().zip(&dwt).enumerate() {
+                let (mut row, mut drow) = ([0.0; 3], [0.0; 3]);
+                for (b, v) in stencil[4 * a..4 * a + 4].iter().enumerate() {
+                    for k in 0..3 {
+                        row[k] += ws[b] * v[k];
+                        if slopes {
+                            drow[k] += dws[b] * v[k];
+                        }
+                    }
+                }
                 for k in 0..3 {
-                    row[k] += ws[b] * v[k];
+                    f[k] += wa * row[k];
+                    if slopes {
+                        d[k] += wa * drow[k];
+                        dt[k] += dwa * row[k];
+                    }
                 }
             }
-            for k in 0..3 {
-                f[k] += wa * row[k];
-            }
         }
-        (
-            WheelForces {
-                drawbar_pull_n: f[0],
-                vertical_n: f[1],
-                torque_nm: f[2],
-            },
-            None,
-        )
+        let forces = WheelForces {
+            drawbar_pull_n: f[0],
+            vertical_n: f[1],
+            torque_nm: f[2],
+        };
+        (forces, d, dt)
     }
 
     /// The self-propelled point of the tabulated wheel under `load_n`: the entry angle and

@@ -61,14 +61,7 @@ impl Sink {
         let mut w = BagWriter::create(out, WriterOptions::default())?;
         for c in channels {
             if sim_topics.contains(&c.topic) {
-                return Err(Error::InvalidParameter {
-                    what: "--prefix".into(),
-                    value: f64::NAN,
-                    reason: format!(
-                        "the bag already has {}; choose another prefix for the simulated topics",
-                        c.topic
-                    ),
-                });
+                return Err(prefix_taken(&c.topic));
             }
             if c.problem.is_none() {
                 let id = w.add_topic_raw(
@@ -99,14 +92,7 @@ impl Sink {
                 .iter()
                 .find(|c| c.topic == markers || c.topic == tf)
             {
-                return Err(Error::InvalidParameter {
-                    what: "--prefix".into(),
-                    value: f64::NAN,
-                    reason: format!(
-                        "the bag already has {}; choose another prefix for the simulated topics",
-                        c.topic
-                    ),
-                });
+                return Err(prefix_taken(&c.topic));
             }
             sink.viz = Some((
                 [
@@ -166,5 +152,16 @@ impl Emit for Sink {
         }
         self.written += 1;
         Ok(())
+    }
+}
+
+/// The error for a simulated topic name the input bag already uses.
+fn prefix_taken(topic: &str) -> Error {
+    Error::InvalidParameter {
+        what: "--prefix".into(),
+        value: f64::NAN,
+        reason: format!(
+            "the bag already has {topic}; choose another prefix for the simulated topics"
+        ),
     }
 }
