@@ -79,6 +79,70 @@ fn tabulated_runs_match_the_quadrature_on_every_shipped_course() {
     }
 }
 
+/// A wheel that reshapes all run long (0.13 ↔ 0.17 m, a command every 2.5 s, so the
+/// actuator is moving most of the time) on every shipped course: the tabulated plant blends
+/// the tables of the radius grid around the reshaping wheel, and its run stays within the
+/// bar of the quadrature's.
+#[test]
+fn reshaping_runs_match_the_quadrature_on_every_shipped_course() {
+    let mut paths: Vec<_> = std::fs::read_dir(Path::new(ROOT).join("config/courses"))
+        .expect("config/courses")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .collect();
+    paths.sort();
+    let reshaping = |path: &Path, model: ContactModel| -> (RunMetrics, usize) {
+        let terrain = Terrain::from_course_file(path).expect("course");
+        let setup = Setup {
+            dt_s: 0.005,
+            start: Start::Rest,
+            drive: Drive::Duty(50.0),
+            ..Setup::default()
+        };
+        let rover = RoverConfig::builtin().expect("rover");
+        let mut p = Plant::with_contact(rover, terrain, setup, model).expect("plant");
+        let mut moving = 0;
+        for n in 0..4000 {
+            if n % 500 == 0 {
+                let r = if (n / 500) % 2 == 0 { 0.17 } else { 0.13 };
+                p.command_wheel(r).expect("command");
+            }
+            let out = p.step().expect("step");
+            if out.actuator == wheel_reconfig::plant::ActuatorStatus::Moving {
+                moving += 1;
+            }
+        }
+        (p.metrics(), moving)
+    };
+    let mut worst: f64 = 0.0;
+    for path in paths {
+        let (e, moving) = reshaping(&path, ContactModel::Exact);
+        let (t, _) = reshaping(&path, ContactModel::Tabulated);
+        let name = path.display();
+        assert!(
+            moving > 3000,
+            "{name}: the wheel reshaped in {moving} of 4000 steps"
+        );
+        assert_ne!(e.energy_j, t.energy_j, "{name}");
+        for (what, a, b, floor) in [
+            ("distance", t.distance_m, e.distance_m, 1e-3),
+            ("energy", t.energy_j, e.energy_j, 1e-3),
+            ("mean EGP", t.mean_egp_pa, e.mean_egp_pa, 1.0),
+            ("mean slip 1", t.mean_slip[0], e.mean_slip[0], 1e-2),
+            ("mean slip 3", t.mean_slip[2], e.mean_slip[2], 1e-2),
+            ("final pitch", t.final_pitch_deg, e.final_pitch_deg, 0.1),
+        ] {
+            let d = rel(a, b, floor);
+            worst = worst.max(d);
+            assert!(d < BAR, "{name}: {what} {a} vs {b} ({:.2} %)", 100.0 * d);
+        }
+        assert_eq!(t.stuck, e.stuck, "{name}");
+    }
+    println!(
+        "reshaping runs: worst relative difference {:.4} %",
+        100.0 * worst
+    );
+}
+
 fn cell_metrics(
     sim: &PlantSimulator,
     soil: &Soil,

@@ -10,6 +10,7 @@
 //! is continuous. Tables are shared between threads and plants through a bounded cache keyed
 //! by the soil's parameters and the wheel's radius and width, bit for bit.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 
 use serde::{Deserialize, Serialize};
@@ -67,11 +68,15 @@ pub const SLIP_STEP: f64 = 0.01;
 /// Nodes along each side of a tile: storage is allocated a tile at a time, when first touched.
 const TILE: usize = 8;
 
-/// Tables kept in the shared cache (least recently used dropped first): room for the nine
-/// candidate wheels of on-demand decisions on two soils in turn, and the plant's own. A table
-/// holds only the tiles its runs touched: about 0.4 KB per cell, a few hundred cells for a
-/// run on flat ground or a slope, a few thousand over a high bump (≈ 2 MB).
-const CACHE_CAPACITY: usize = 24;
+/// Memory the shared cache keeps its tables in, bytes (least recently used dropped first
+/// beyond it). A table holds only the tiles its runs touched: about 145 KB empty, 0.2 MB
+/// after a run on flat ground or a slope, about 0.85 MB after one over a 0.2 m bump. 48 MB
+/// keep the radius-grid tables of a reshaping wheel on several soils (docs/contact_model.md)
+/// beside the candidates of on-demand decisions on several soils.
+const CACHE_BUDGET_BYTES: usize = 48 << 20;
+
+/// Most tables the shared cache keeps, however small.
+const CACHE_MAX_TABLES: usize = 256;
 
 /// One tile of grid nodes, each computed on first use.
 struct Tile([OnceLock<[f64; 3]>; TILE * TILE]);
@@ -121,6 +126,8 @@ pub struct ContactTable {
     tiles: Box<[OnceLock<Box<Tile>>]>,
     cells: Box<[OnceLock<Box<CellTile>>]>,
     cell_tiles_per_row: usize,
+    /// Heap bytes held (index arrays and the tiles allocated so far).
+    bytes: AtomicUsize,
 }
 
 impl std::fmt::Debug for ContactTable {
@@ -167,6 +174,10 @@ impl ContactTable {
         let n_entry = (MAX_ENTRY_RAD / ENTRY_STEP_RAD).ceil() as usize + 1;
         let n_slip = (2.0 * SLIP_LIMIT / SLIP_STEP).round() as usize + 1;
         let tiles_per_row = n_slip.div_ceil(TILE);
+        let n_tiles = n_entry.div_ceil(TILE) * tiles_per_row;
+        let n_cells = n_entry.div_ceil(CELL_TILE) * n_slip.div_ceil(CELL_TILE);
+        let bytes = n_tiles * std::mem::size_of::<OnceLock<Box<Tile>>>()
+            + n_cells * std::mem::size_of::<OnceLock<Box<CellTile>>>();
         ContactTable {
             key: TableKey::new(soil, wheel),
             soil: soil.clone(),
@@ -174,13 +185,10 @@ impl ContactTable {
             n_entry,
             n_slip,
             tiles_per_row,
-            tiles: (0..n_entry.div_ceil(TILE) * tiles_per_row)
-                .map(|_| OnceLock::new())
-                .collect(),
-            cells: (0..n_entry.div_ceil(CELL_TILE) * n_slip.div_ceil(CELL_TILE))
-                .map(|_| OnceLock::new())
-                .collect(),
+            tiles: (0..n_tiles).map(|_| OnceLock::new()).collect(),
+            cells: (0..n_cells).map(|_| OnceLock::new()).collect(),
             cell_tiles_per_row: n_slip.div_ceil(CELL_TILE),
+            bytes: AtomicUsize::new(bytes),
         }
     }
 
@@ -199,11 +207,24 @@ impl ContactTable {
             return t;
         }
         let table = Arc::new(ContactTable::new(soil, wheel));
-        if list.len() >= CACHE_CAPACITY {
-            list.remove(0);
-        }
         list.push(Arc::clone(&table));
+        // Tables grow as they fill: the budget is checked against their size now.
+        let mut held: usize = list.iter().map(|t| t.bytes()).sum();
+        while list.len() > 1 && (held > CACHE_BUDGET_BYTES || list.len() > CACHE_MAX_TABLES) {
+            held = held.saturating_sub(list.remove(0).bytes());
+        }
         table
+    }
+
+    /// Heap bytes this table holds now (it grows as nodes are computed).
+    pub fn bytes(&self) -> usize {
+        self.bytes.load(Ordering::Relaxed)
+    }
+
+    fn allocated<T>(&self, tile: T) -> Box<T> {
+        self.bytes
+            .fetch_add(std::mem::size_of::<T>(), Ordering::Relaxed);
+        Box::new(tile)
     }
 
     pub fn key(&self) -> TableKey {
@@ -236,7 +257,7 @@ impl ContactTable {
     /// The quadrature at node (i, j): exactly what [`rigid_forces`] gives there.
     fn node(&self, i: usize, j: usize) -> [f64; 3] {
         let tile = self.tiles[(i / TILE) * self.tiles_per_row + j / TILE]
-            .get_or_init(|| Box::new(Tile(std::array::from_fn(|_| OnceLock::new()))));
+            .get_or_init(|| self.allocated(Tile(std::array::from_fn(|_| OnceLock::new()))));
         *tile.0[(i % TILE) * TILE + j % TILE].get_or_init(|| {
             let (t, s) = (Self::entry_at(i), Self::slip_at(j));
             let f = rigid_forces(
@@ -280,7 +301,7 @@ impl ContactTable {
     /// The 16 nodes (i − 1 … i + 2) × (j − 1 … j + 2) around cell (i, j), row by row.
     fn stencil(&self, i: usize, j: usize) -> &[[f64; 3]; 16] {
         let tile = self.cells[(i / CELL_TILE) * self.cell_tiles_per_row + j / CELL_TILE]
-            .get_or_init(|| Box::new(CellTile(std::array::from_fn(|_| OnceLock::new()))));
+            .get_or_init(|| self.allocated(CellTile(std::array::from_fn(|_| OnceLock::new()))));
         tile.0[(i % CELL_TILE) * CELL_TILE + j % CELL_TILE].get_or_init(|| {
             std::array::from_fn(|k| {
                 self.node_ext(
@@ -484,6 +505,23 @@ mod tests {
             - table.forces(t - h, s).forces.vertical_n)
             / (2.0 * h);
         assert!(close(f.d_dentry[1], q, 1e-5, 1e-6), "{f:?} {q}");
+    }
+
+    #[test]
+    fn a_table_counts_the_memory_it_fills() {
+        let soil = Soil::builtin("dry_sand").unwrap();
+        let table = ContactTable::new(&soil, &Wheel::new(0.15, 0.2).unwrap());
+        let empty = table.bytes();
+        assert!(empty > 100_000 && empty < 200_000, "{empty}");
+        // One look-up inside the grid: one stencil tile and the node tiles under its 16 nodes.
+        table.forces(0.3, 0.1);
+        let tiles = table.tiles.iter().filter(|t| t.get().is_some()).count();
+        let cells = table.cells.iter().filter(|t| t.get().is_some()).count();
+        assert_eq!((cells, table.nodes_computed()), (1, 16));
+        assert_eq!(
+            table.bytes(),
+            empty + tiles * std::mem::size_of::<Tile>() + std::mem::size_of::<CellTile>()
+        );
     }
 
     #[test]

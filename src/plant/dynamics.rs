@@ -11,17 +11,16 @@
 //! the thesis's eight equations (4.38–4.43 with the joint conditions 4.50–4.51) gives these
 //! four; the appendix code's sign and inertia slips are not carried over.
 
-use std::sync::Arc;
-
 use nalgebra::{Rotation2, SMatrix, SVector, Vector2};
 use serde::Serialize;
 
 use super::geometry::MassModel;
+use super::table_set::{ShapePath, TableSet};
 use super::terrain::Terrain;
 use crate::error::{Error, Result};
 use crate::physics::contact::{self, ContactAngles, Wheel, WheelForces};
-use crate::physics::contact_table::{ContactModel, ContactTable};
-use crate::physics::{Motor, MotorLaw, Soil};
+use crate::physics::contact_table::ContactModel;
+use crate::physics::{Motor, MotorLaw};
 
 /// Rocker+chassis and bogie indices.
 pub const ROCKER_CHASSIS: usize = 0;
@@ -199,44 +198,6 @@ impl SlipJacobian {
     }
 }
 
-/// The contact tables a plant uses (tabulated model): one per soil of its terrain (by the
-/// terrain's soil index) for the current wheel. A table is consulted only while the wheel
-/// keeps its shape from one step to the next; while it reshapes, every step takes the
-/// quadrature (a table per passing radius would cost more than it saves). A new terrain
-/// must start a new set ([`ContactCache::new_terrain`]): the indices are its soils'.
-#[derive(Debug, Clone, Default)]
-pub struct TableSet {
-    last_wheel: Option<Wheel>,
-    stable: bool,
-    tables: Vec<Option<Arc<ContactTable>>>,
-}
-
-impl TableSet {
-    /// Called once per step with the step's wheel.
-    fn begin_step(&mut self, wheel: &Wheel) {
-        self.stable = self.last_wheel == Some(*wheel);
-        if !self.stable {
-            self.tables.clear();
-        }
-        self.last_wheel = Some(*wheel);
-    }
-
-    /// The table of `soil` (the terrain's soil `index`) for `wheel`, if the wheel held its
-    /// shape since the last step.
-    fn get(&mut self, index: usize, soil: &Soil, wheel: &Wheel) -> Option<&ContactTable> {
-        if !self.stable {
-            return None;
-        }
-        if self.tables.len() <= index {
-            self.tables.resize(index + 1, None);
-        }
-        let slot = self.tables.get_mut(index)?;
-        let table: &Arc<ContactTable> =
-            slot.get_or_insert_with(|| ContactTable::shared(soil, wheel));
-        Some(table)
-    }
-}
-
 /// Contact-model state a plant carries between steps.
 #[derive(Debug, Clone, Default)]
 pub struct ContactCache {
@@ -253,7 +214,7 @@ pub struct ContactCache {
 impl ContactCache {
     /// The plant's terrain changed: its soil indices are new.
     pub fn new_terrain(&mut self) {
-        self.tables = TableSet::default();
+        self.tables.new_terrain();
         self.ground = [0; 3];
     }
 }
@@ -275,6 +236,9 @@ pub struct Dynamics {
     pub settling: bool,
     /// Rolling-contact model: quadrature or table.
     pub contact_model: ContactModel,
+    /// How the width follows the radius while the wheel reshapes (the tabulated model's
+    /// radius-grid tables); `None`: a reshaping wheel takes the quadrature.
+    pub shape_path: Option<ShapePath>,
 }
 
 /// Kinematic snapshot: world positions and velocities of the points that matter.
@@ -385,6 +349,7 @@ impl Dynamics {
             joints,
             settling: false,
             contact_model: ContactModel::Exact,
+            shape_path: None,
         }
     }
 
@@ -512,7 +477,9 @@ impl Dynamics {
         };
         let rolling_angles = (mu > 0.0).then(|| ContactAngles::from_entry(soil, entry, slip));
         let table = match (self.contact_model, tables) {
-            (ContactModel::Tabulated, Some(t)) if mu > 0.0 => t.get(soil_index, soil, wheel),
+            (ContactModel::Tabulated, Some(t)) if mu > 0.0 => {
+                t.get(soil_index, soil, wheel, self.shape_path.as_ref())
+            }
             _ => None,
         };
         let (roll, droll_ds) = if let Some(table) = table {
@@ -716,7 +683,7 @@ impl Dynamics {
             kinematics,
             ground,
         } = cache;
-        tables.begin_step(wheel);
+        tables.begin_step(wheel, self.shape_path.as_ref());
         let mut contacts = [WheelContact::NONE; 3];
         let mut jacs = [ContactJac::default(); 3];
         for i in 0..3 {

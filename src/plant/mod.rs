@@ -11,6 +11,7 @@ pub mod io;
 mod metrics;
 mod sim;
 mod state;
+mod table_set;
 pub mod terrain;
 
 pub use actuator::{Actuator, ActuatorConfig, ActuatorStatus};

@@ -10,6 +10,7 @@ use super::dynamics::{ContactCache, DynState, Dynamics, WheelContact};
 use super::geometry::{self, MassModel, StaticLoads};
 use super::metrics::StuckDetector;
 use super::state::{PlantState, WheelState};
+use super::table_set::ShapePath;
 use super::terrain::Terrain;
 use crate::error::{in_range, positive, Error, Result};
 use crate::physics::contact::{self, ContactAngles, Wheel};
@@ -162,6 +163,10 @@ impl Plant {
         );
         let mut dynamics = dynamics;
         dynamics.contact_model = contact;
+        dynamics.shape_path = Some(match width_override {
+            Some(w) => ShapePath::FixedWidth(w),
+            None => ShapePath::Coupling(config.actuator.clone()),
+        });
         let wheel = Wheel::new(setup.radius_m, width_override.unwrap_or(actuator.width_m()))?;
         let (state, loads) =
             static_pose(&dynamics, &mass_model, &terrain, &wheel).map_err(|e| {
