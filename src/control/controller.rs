@@ -146,6 +146,8 @@ pub struct Controller {
     stats: Stats,
     decision: Option<Decision>,
     name_index: HashMap<String, usize>,
+    /// The configured wheel of each entry of the last WheelState (reused buffer).
+    slots: Vec<usize>,
     /// [`Cell::key`] of every table cell, by index (made once).
     cell_keys: Vec<String>,
     /// Expected (torque, ω) per (soil, cell terrain, radius): one equilibrium solve each.
@@ -190,6 +192,7 @@ impl Controller {
             stats: Stats::default(),
             decision: None,
             name_index,
+            slots: Vec::with_capacity(n),
             cell_keys,
             loads: HashMap::new(),
         })
@@ -294,25 +297,26 @@ impl Controller {
             reject(self, &mut step, e.to_string());
             return step;
         }
-        if let Some((i, n)) = msg
-            .name
-            .iter()
-            .enumerate()
-            .find(|(i, n)| self.wheel_index(*i, n).is_none())
-        {
-            let reason = format!(
-                "WheelState.name[{i}] = '{n}' is not a configured wheel ({})",
-                self.p.wheel_names.join(", ")
-            );
-            reject(self, &mut step, reason);
-            return step;
+        // Each name matched once: its configured wheel, or the message is rejected.
+        let mut slots = std::mem::take(&mut self.slots);
+        slots.clear();
+        for (i, n) in msg.name.iter().enumerate() {
+            match self.wheel_index(i, n) {
+                Some(k) => slots.push(k),
+                None => {
+                    self.slots = slots;
+                    let reason = format!(
+                        "WheelState.name[{i}] = '{n}' is not a configured wheel ({})",
+                        self.p.wheel_names.join(", ")
+                    );
+                    reject(self, &mut step, reason);
+                    return step;
+                }
+            }
         }
         self.stats.wheel_state_accepted += 1;
         self.last_wheel_ns = now_ns;
-        for (i, n) in msg.name.iter().enumerate() {
-            let Some(k) = self.wheel_index(i, n) else {
-                continue;
-            };
+        for (i, &k) in slots.iter().enumerate() {
             let m = WheelMeasure {
                 radius_m: msg.radius_m.get(i).copied().unwrap_or(0.0),
                 width_m: msg.width_m.get(i).copied().unwrap_or(0.0),
@@ -327,6 +331,7 @@ impl Controller {
                 *w = Some(m);
             }
         }
+        self.slots = slots;
         if self.hold == Hold::StaleWheelState {
             self.hold = Hold::None;
         }

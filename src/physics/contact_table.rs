@@ -164,7 +164,8 @@ fn catmull_rom(t: f64) -> ([f64; 4], [f64; 4]) {
 #[inline]
 fn locate(x: f64, lo: f64, h: f64, n: usize) -> (usize, f64) {
     let u = ((x - lo) / h).clamp(0.0, (n - 1) as f64);
-    let i = (u.floor() as usize).min(n - 2);
+    // (u ≥ 0: truncation is the floor, without a libm call.)
+    let i = (u as usize).min(n - 2);
     (i, u - i as f64)
 }
 

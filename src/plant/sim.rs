@@ -486,11 +486,25 @@ impl Plant {
             )
             .map_err(|e| self.diverged(&e.to_string()))?;
         self.actuator.step(self.dt);
-        let obs = self.observe(&contacts, &k);
+        // The outputs are written in place (no copy of the state per step).
+        let wheel = self.wheel();
+        let actuator = self.actuator.status();
+        observe_into(
+            &mut self.out,
+            Observed {
+                dynamics: &self.dynamics,
+                state: &self.state,
+                duty: self.duty,
+                time_s: self.time,
+                wheel,
+                actuator,
+            },
+            &contacts,
+            &k,
+        );
         self.steps += 1;
         self.time = self.steps as f64 * self.dt;
-        self.accumulate(&obs);
-        self.out = obs;
+        self.acc.add(&self.out, self.dt, self.time, &self.duty);
         self.check_finite()?;
         Ok(&self.out)
     }
@@ -523,69 +537,17 @@ impl Plant {
 
     /// Outputs of the current state; `k` its kinematics.
     fn observe(&self, contacts: &[WheelContact; 3], k: &super::dynamics::Kinematics) -> PlantState {
-        let wheel = self.wheel();
-        let mut wheels = [empty_wheel(); 3];
-        let mut power = 0.0;
-        for i in 0..3 {
-            let c = &contacts[i];
-            let motor = self
-                .dynamics
-                .motor
-                .output(self.duty[i], self.dynamics.motor_speed(k, &self.state, i));
-            power += motor.power_w;
-            wheels[i] = WheelState {
-                centre_m: v2(k.wheel[i]),
-                velocity_mps: v2(k.wheel_vel[i]),
-                omega_rad_s: self.state.omega[i],
-                duty_pct: self.duty[i],
-                in_contact: c.in_contact,
-                sinkage_m: c.sinkage_m,
-                angles: c.angles,
-                slip: c.slip,
-                drawbar_pull_n: c.local.drawbar_pull_n,
-                normal_force_n: c.local.vertical_n,
-                soil_torque_nm: c.local.torque_nm,
-                force_world_n: c.force_world_n,
-                ground_slope_deg: c.ground_slope_rad.to_degrees(),
-                motor,
-                egp_pa: c.local.vertical_n / (wheel.radius_m * wheel.width_m),
-                soil_index: c.soil_index,
-            };
-        }
-        let m = self.dynamics.masses();
-        let cg = (k.cg[0] * m[0] + k.cg[1] * m[1]) / (m[0] + m[1]);
-        PlantState {
+        let mut out = empty_state();
+        let observed = Observed {
+            dynamics: &self.dynamics,
+            state: &self.state,
+            duty: self.duty,
             time_s: self.time,
-            pivot_b_m: v2(k.pivot_b),
-            pivot_a_m: v2(k.pivot_a),
-            pitch_deg: self.state.q[2].to_degrees(),
-            bogie_deg: self.state.q[3].to_degrees(),
-            cg_m: v2(cg),
-            wheels,
-            radius_m: wheel.radius_m,
-            width_m: wheel.width_m,
+            wheel: self.wheel(),
             actuator: self.actuator.status(),
-            power_w: power,
-        }
-    }
-
-    fn accumulate(&mut self, o: &PlantState) {
-        let a = &mut self.acc;
-        a.steps += 1;
-        a.energy += o.power_w * self.dt;
-        for (i, w) in o.wheels.iter().enumerate() {
-            if w.in_contact {
-                a.slip_sum[i] += w.slip;
-                a.slip_n[i] += 1;
-                a.egp_sum += w.egp_pa;
-                a.egp_n += 1;
-            }
-            if w.in_contact && (a.slip_n[i] == 1 || w.slip > a.slip_max[i]) {
-                a.slip_max[i] = w.slip;
-            }
-        }
-        a.stuck
-            .update(self.time, &self.duty, o.pivot_b_m[0], &o.wheels);
+        };
+        observe_into(&mut out, observed, contacts, k);
+        out
     }
 
     /// Outputs of the last step (or of the initial state).
@@ -622,6 +584,83 @@ pub struct RunResult {
     pub metrics: RunMetrics,
     /// Outputs every `record_every_s` (empty when not recorded).
     pub trace: Vec<PlantState>,
+}
+
+/// What the outputs of a step are made from.
+struct Observed<'a> {
+    dynamics: &'a Dynamics,
+    state: &'a DynState,
+    duty: [f64; 3],
+    time_s: f64,
+    wheel: Wheel,
+    actuator: ActuatorStatus,
+}
+
+/// Writes the outputs of the state `o` describes, with `contacts` and kinematics `k`, into `out`.
+fn observe_into(
+    out: &mut PlantState,
+    o: Observed<'_>,
+    contacts: &[WheelContact; 3],
+    k: &super::dynamics::Kinematics,
+) {
+    let mut power = 0.0;
+    for (i, (w, c)) in out.wheels.iter_mut().zip(contacts).enumerate() {
+        let motor = o
+            .dynamics
+            .motor
+            .output(o.duty[i], o.dynamics.motor_speed(k, o.state, i));
+        power += motor.power_w;
+        *w = WheelState {
+            centre_m: v2(k.wheel[i]),
+            velocity_mps: v2(k.wheel_vel[i]),
+            omega_rad_s: o.state.omega[i],
+            duty_pct: o.duty[i],
+            in_contact: c.in_contact,
+            sinkage_m: c.sinkage_m,
+            angles: c.angles,
+            slip: c.slip,
+            drawbar_pull_n: c.local.drawbar_pull_n,
+            normal_force_n: c.local.vertical_n,
+            soil_torque_nm: c.local.torque_nm,
+            force_world_n: c.force_world_n,
+            ground_slope_deg: c.ground_slope_rad.to_degrees(),
+            motor,
+            egp_pa: c.local.vertical_n / (o.wheel.radius_m * o.wheel.width_m),
+            soil_index: c.soil_index,
+        };
+    }
+    let m = o.dynamics.masses();
+    let cg = (k.cg[0] * m[0] + k.cg[1] * m[1]) / (m[0] + m[1]);
+    out.time_s = o.time_s;
+    out.pivot_b_m = v2(k.pivot_b);
+    out.pivot_a_m = v2(k.pivot_a);
+    out.pitch_deg = o.state.q[2].to_degrees();
+    out.bogie_deg = o.state.q[3].to_degrees();
+    out.cg_m = v2(cg);
+    out.radius_m = o.wheel.radius_m;
+    out.width_m = o.wheel.width_m;
+    out.actuator = o.actuator;
+    out.power_w = power;
+}
+
+impl Accum {
+    /// Adds one step's outputs `o` (step `dt`, ending at `time_s` under `duty`).
+    fn add(&mut self, o: &PlantState, dt: f64, time_s: f64, duty: &[f64; 3]) {
+        self.steps += 1;
+        self.energy += o.power_w * dt;
+        for (i, w) in o.wheels.iter().enumerate() {
+            if w.in_contact {
+                self.slip_sum[i] += w.slip;
+                self.slip_n[i] += 1;
+                self.egp_sum += w.egp_pa;
+                self.egp_n += 1;
+            }
+            if w.in_contact && (self.slip_n[i] == 1 || w.slip > self.slip_max[i]) {
+                self.slip_max[i] = w.slip;
+            }
+        }
+        self.stuck.update(time_s, duty, o.pivot_b_m[0], &o.wheels);
+    }
 }
 
 /// Runs `plant` for `duration_s`, recording outputs every `record_every_s` if given.
