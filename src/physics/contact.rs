@@ -283,22 +283,16 @@ pub fn rigid_forces(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64) -> 
         t += w * tau;
     };
     let mut front = [0.0; quadrature::ORDER];
-    quadrature::for_each_node_trig(
-        a.max_stress_rad,
-        a.entry_rad,
-        |i, theta, w, sin_t, cos_t| {
-            front[i] = m.front_sigma(cos_t);
-            add(theta, w, sin_t, cos_t, front[i]);
-        },
-    );
+    quadrature::for_each_node_indexed(a.max_stress_rad, a.entry_rad, |i, theta, w| {
+        let (sin_t, cos_t) = theta.sin_cos();
+        front[i] = m.front_sigma(cos_t);
+        add(theta, w, sin_t, cos_t, front[i]);
+    });
     if a.max_stress_rad > a.exit_rad {
-        quadrature::for_each_node_trig(
-            a.exit_rad,
-            a.max_stress_rad,
-            |i, theta, w, sin_t, cos_t| {
-                add(theta, w, sin_t, cos_t, front[quadrature::ORDER - 1 - i]);
-            },
-        );
+        quadrature::for_each_node_indexed(a.exit_rad, a.max_stress_rad, |i, theta, w| {
+            let (sin_t, cos_t) = theta.sin_cos();
+            add(theta, w, sin_t, cos_t, front[quadrature::ORDER - 1 - i]);
+        });
     }
     let (r, b) = (wheel.radius_m, wheel.width_m);
     WheelForces {

@@ -58,38 +58,6 @@ pub fn for_each_node_indexed(a: f64, b: f64, mut f: impl FnMut(usize, f64, f64))
     }
 }
 
-/// As [`for_each_node_indexed`], with sin θ and cos θ of each node: from sin/cos of the
-/// interval's midpoint and of the half-offsets, by the angle-addition formulas. The rule is
-/// mirrored, so the offsets of nodes i and ORDER − 1 − i share one cosine and one sine up to
-/// sign: ORDER/2 + 1 sine–cosine pairs instead of ORDER (the contact integrals' largest cost).
-#[inline]
-pub fn for_each_node_trig(a: f64, b: f64, mut f: impl FnMut(usize, f64, f64, f64, f64)) {
-    let (nodes, weights) = rule();
-    let half = 0.5 * (b - a);
-    let mid = 0.5 * (a + b);
-    let (sm, cm) = mid.sin_cos();
-    for i in 0..ORDER / 2 {
-        let j = ORDER - 1 - i;
-        let d = half * nodes[j];
-        let (sd, cd) = d.sin_cos();
-        // θ = mid − d (node i) and mid + d (node j).
-        f(
-            i,
-            mid - d,
-            weights[i] * half,
-            sm * cd - cm * sd,
-            cm * cd + sm * sd,
-        );
-        f(
-            j,
-            mid + d,
-            weights[j] * half,
-            sm * cd + cm * sd,
-            cm * cd - sm * sd,
-        );
-    }
-}
-
 /// ∫ₐᵇ g by the fixed rule.
 pub fn integrate(a: f64, b: f64, mut g: impl FnMut(f64) -> f64) -> f64 {
     let mut s = 0.0;
@@ -120,28 +88,6 @@ mod tests {
         for_each_node_indexed(0.3, 1.1, |i, t, _| fwd[i] = t);
         for i in 0..ORDER {
             assert!((fwd[ORDER - 1 - i] - (1.4 - fwd[i])).abs() < 1e-15);
-        }
-    }
-
-    /// The angle-addition sines and cosines are those of the node angles (to rounding), every
-    /// node visited once, with the weights and angles of [`for_each_node_indexed`].
-    #[test]
-    fn trig_nodes_carry_their_own_sine_and_cosine() {
-        for (a, b) in [(-0.4, 0.2), (0.05, 1.3), (0.0, 1.39)] {
-            let mut plain = [(0.0, 0.0); ORDER];
-            for_each_node_indexed(a, b, |i, t, w| plain[i] = (t, w));
-            let mut seen = [false; ORDER];
-            for_each_node_trig(a, b, |i, t, w, s, c| {
-                assert!(!seen[i]);
-                seen[i] = true;
-                assert!((t - plain[i].0).abs() < 1e-15, "node {i}");
-                assert_eq!(w, plain[i].1);
-                assert!(
-                    (s - t.sin()).abs() < 4e-16 && (c - t.cos()).abs() < 4e-16,
-                    "{t}"
-                );
-            });
-            assert!(seen.iter().all(|&v| v));
         }
     }
 }
