@@ -3,7 +3,7 @@
 //! 0.5 %, the shipped table's choices unchanged when built with the table, and the
 //! on-demand path (table + early stop) choosing as the full quadrature runs do.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use wheel_reconfig::physics::{ContactModel, Soil};
 use wheel_reconfig::plant::{run, Drive, Plant, RoverConfig, RunMetrics, Setup, Start, Terrain};
@@ -20,18 +20,32 @@ fn shipped_grid() -> Grid {
     Grid::from_file(&Path::new(ROOT).join("config/table_grid.yaml")).expect("shipped grid")
 }
 
-fn course_run(path: &Path, model: ContactModel) -> RunMetrics {
-    let terrain = Terrain::from_course_file(path).expect("course");
-    let setup = Setup {
+/// Every course in config/courses, by name.
+fn shipped_courses() -> Vec<PathBuf> {
+    let mut paths: Vec<_> = std::fs::read_dir(Path::new(ROOT).join("config/courses"))
+        .expect("config/courses")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .collect();
+    paths.sort();
+    paths
+}
+
+/// The course runs' start: at rest, 50 % duty, 5 ms steps.
+fn from_rest() -> Setup {
+    Setup {
         dt_s: 0.005,
         start: Start::Rest,
         drive: Drive::Duty(50.0),
         ..Setup::default()
-    };
+    }
+}
+
+fn course_run(path: &Path, model: ContactModel) -> RunMetrics {
+    let terrain = Terrain::from_course_file(path).expect("course");
     let mut p = Plant::with_contact(
         RoverConfig::builtin().expect("rover"),
         terrain,
-        setup,
+        from_rest(),
         model,
     )
     .expect("plant");
@@ -47,11 +61,7 @@ fn rel(a: f64, b: f64, floor: f64) -> f64 {
 
 #[test]
 fn tabulated_runs_match_the_quadrature_on_every_shipped_course() {
-    let mut paths: Vec<_> = std::fs::read_dir(Path::new(ROOT).join("config/courses"))
-        .expect("config/courses")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .collect();
-    paths.sort();
+    let paths = shipped_courses();
     assert!(paths.len() >= 8, "{paths:?}");
     for p in paths {
         let e = course_run(&p, ContactModel::Exact);
@@ -85,21 +95,11 @@ fn tabulated_runs_match_the_quadrature_on_every_shipped_course() {
 /// bar of the quadrature's.
 #[test]
 fn reshaping_runs_match_the_quadrature_on_every_shipped_course() {
-    let mut paths: Vec<_> = std::fs::read_dir(Path::new(ROOT).join("config/courses"))
-        .expect("config/courses")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .collect();
-    paths.sort();
+    let paths = shipped_courses();
     let reshaping = |path: &Path, model: ContactModel| -> (RunMetrics, usize) {
         let terrain = Terrain::from_course_file(path).expect("course");
-        let setup = Setup {
-            dt_s: 0.005,
-            start: Start::Rest,
-            drive: Drive::Duty(50.0),
-            ..Setup::default()
-        };
         let rover = RoverConfig::builtin().expect("rover");
-        let mut p = Plant::with_contact(rover, terrain, setup, model).expect("plant");
+        let mut p = Plant::with_contact(rover, terrain, from_rest(), model).expect("plant");
         let mut moving = 0;
         for n in 0..4000 {
             if n % 500 == 0 {
