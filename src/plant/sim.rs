@@ -103,7 +103,8 @@ pub struct Plant {
     mass_model: MassModel,
     terrain: Terrain,
     actuator: Actuator,
-    width_override: Option<f64>,
+    /// How the width follows the radius (held when the setup sets it).
+    shape: ShapePath,
     state: DynState,
     duty: [f64; 3],
     dt: f64,
@@ -163,11 +164,12 @@ impl Plant {
         );
         let mut dynamics = dynamics;
         dynamics.contact_model = contact;
-        dynamics.shape_path = Some(match width_override {
+        let shape = match width_override {
             Some(w) => ShapePath::FixedWidth(w),
             None => ShapePath::Coupling(config.actuator.clone()),
-        });
-        let wheel = Wheel::new(setup.radius_m, width_override.unwrap_or(actuator.width_m()))?;
+        };
+        dynamics.shape_path = Some(shape.clone());
+        let wheel = Wheel::new(setup.radius_m, shape.wheel_at(actuator.radius_m()).width_m)?;
         let (state, loads) =
             static_pose(&dynamics, &mass_model, &terrain, &wheel).map_err(|e| {
                 Error::NoSolution(format!(
@@ -181,7 +183,7 @@ impl Plant {
             mass_model,
             terrain,
             actuator,
-            width_override,
+            shape,
             state,
             duty: [0.0; 3],
             dt: setup.dt_s,
@@ -388,10 +390,7 @@ impl Plant {
 
     /// Current wheel shape.
     pub fn wheel(&self) -> Wheel {
-        Wheel {
-            radius_m: self.actuator.radius_m(),
-            width_m: self.width_override.unwrap_or(self.actuator.width_m()),
-        }
+        self.shape.wheel_at(self.actuator.radius_m())
     }
 
     fn contacts(&self) -> Result<[WheelContact; 3]> {

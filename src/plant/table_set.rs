@@ -29,7 +29,8 @@ pub enum ShapePath {
 }
 
 impl ShapePath {
-    fn wheel_at(&self, radius_m: f64) -> Wheel {
+    /// The wheel of radius `radius_m` on this path.
+    pub(crate) fn wheel_at(&self, radius_m: f64) -> Wheel {
         let width_m = match self {
             ShapePath::FixedWidth(w) => *w,
             ShapePath::Coupling(c) => c.width_for(radius_m),
