@@ -1,11 +1,12 @@
-//! Contact model timings: one rigid force evaluation (target ≤ 2 µs), one rigid equilibrium
+//! Contact model timings: one rigid force evaluation (target ≤ 2 µs), vectorised and one node
+//! at a time (`rigid_forces_scalar`, the fixed unit the other benches' ratios use), one rigid equilibrium
 //! solve (target ≤ 30 µs) against the previous solver (roots' Brent on θ, eps 1e-10) as a
 //! same-run baseline, the elastic model, and one look-up in the tabulated contact model
 //! (docs/contact_model.md) beside the force evaluation it replaces.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use wheel_reconfig::physics::contact::{
-    rigid_equilibrium, rigid_forces, ContactAngles, Wheel, MAX_ENTRY_RAD,
+    rigid_equilibrium, rigid_forces, rigid_forces_scalar, ContactAngles, Wheel, MAX_ENTRY_RAD,
 };
 use wheel_reconfig::physics::elastic::{elastic_equilibrium, elastic_forces};
 use wheel_reconfig::physics::{ContactTable, Soil};
@@ -18,6 +19,9 @@ fn bench(c: &mut Criterion) {
 
     c.bench_function("rigid_forces", |b| {
         b.iter(|| rigid_forces(black_box(&soil), black_box(&wheel), black_box(angles), slip))
+    });
+    c.bench_function("rigid_forces_scalar", |b| {
+        b.iter(|| rigid_forces_scalar(black_box(&soil), black_box(&wheel), black_box(angles), slip))
     });
     // The table's nodes around the point are filled by the first call.
     let table = ContactTable::new(&soil, &wheel);

@@ -4,7 +4,9 @@
 //!
 //! Besides criterion's report, the bench prints a summary line per case: the median of
 //! repeated timings of 2,000 steps (10 s at 5 ms, rolling start) divided by the median of
-//! the same-run baseline.
+//! the same-run baseline. The baseline is the fixed unit of work the targets were stated in,
+//! the quadrature one node at a time (`rigid_forces_scalar`); the ratio to the vectorised
+//! evaluation the plant itself calls (`rigid_forces`, about half as long) is printed beside.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -27,11 +29,17 @@ fn plant(terrain: &str, start: Start, dt: f64, model: ContactModel) -> Plant {
     Plant::with_contact(RoverConfig::builtin().expect("config"), t, setup, model).expect("plant")
 }
 
-fn baseline() -> impl FnMut() -> f64 {
+/// One evaluation of the fixed unit (`scalar`) or of the vectorised quadrature.
+fn baseline(scalar: bool) -> impl FnMut() -> f64 {
     let soil = Soil::builtin("dry_sand").expect("soil");
     let wheel = Wheel::new(0.15, 0.2).expect("wheel");
     let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
-    move || contact::rigid_forces(&soil, &wheel, black_box(angles), 0.05).vertical_n
+    let f = if scalar {
+        contact::rigid_forces_scalar
+    } else {
+        contact::rigid_forces
+    };
+    move || f(&soil, &wheel, black_box(angles), 0.05).vertical_n
 }
 
 /// Median over `reps` of `f`'s time, s.
@@ -52,8 +60,12 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10)
         .measurement_time(Duration::from_secs(3))
         .warm_up_time(Duration::from_millis(500));
-    let mut base = baseline();
+    let mut base = baseline(true);
     g.bench_function("baseline_one_rigid_force_evaluation", |b| b.iter(&mut base));
+    let mut vectorised = baseline(false);
+    g.bench_function("one_vectorised_rigid_force_evaluation", |b| {
+        b.iter(&mut vectorised)
+    });
     let cases = [
         ("flat", Start::Moving),
         ("bump:0.15", Start::Moving),
@@ -78,18 +90,24 @@ fn bench(c: &mut Criterion) {
     // Same-run ratios: each repetition times the baseline right before the steps, and the
     // median of the per-repetition ratios is reported (robust to a machine whose load
     // changes between the two).
-    let mut base = baseline();
+    let (mut base, mut vectorised) = (baseline(true), baseline(false));
     let n_base = 5_000;
     for (terrain, start) in cases {
         for model in [ContactModel::Exact, ContactModel::Tabulated] {
             let p0 = plant(terrain, start, DT, model);
             // Warm the shared contact table as a long run would have it.
             run(&mut p0.clone(), 10.0, None).expect("run");
-            let (mut ratios, mut steps, mut bases) = (vec![], vec![], vec![]);
+            let (mut ratios, mut steps, mut bases, mut vec_ratios) =
+                (vec![], vec![], vec![], vec![]);
             for _ in 0..15 {
                 let tb = median(1, || {
                     for _ in 0..n_base {
                         black_box(base());
+                    }
+                }) / n_base as f64;
+                let tv = median(1, || {
+                    for _ in 0..n_base {
+                        black_box(vectorised());
                     }
                 }) / n_base as f64;
                 let ts = median(1, || {
@@ -99,6 +117,7 @@ fn bench(c: &mut Criterion) {
                     }
                 }) / STEPS as f64;
                 ratios.push(ts / tb);
+                vec_ratios.push(ts / tv);
                 steps.push(ts);
                 bases.push(tb);
             }
@@ -106,10 +125,11 @@ fn bench(c: &mut Criterion) {
                 v.sort_by(f64::total_cmp);
                 v[v.len() / 2]
             };
-            let (r, t, tb) = (m(ratios), m(steps), m(bases));
+            let (r, t, tb, rv) = (m(ratios), m(steps), m(bases), m(vec_ratios));
             println!(
                 "plant step {terrain:>9} {model:>9}: {r:.2} rigid force evaluations \
-                 ({:.3} µs; baseline {:.3} µs; real-time factor at {DT} s: {:.0}×)",
+                 ({rv:.2} vectorised; {:.3} µs; baseline {:.3} µs; real-time factor at \
+                 {DT} s: {:.0}×)",
                 t * 1e6,
                 tb * 1e6,
                 DT / t

@@ -4,7 +4,9 @@
 //! the shipped grid (2 threads).
 //!
 //! The summary printed after criterion's report gives every on-demand figure with the
-//! same-run baseline of one rigid-wheel force evaluation (4.12–4.14) beside it: "warm" is a
+//! same-run baseline of one rigid-wheel force evaluation (4.12–4.14) beside it, the fixed
+//! unit of work the targets were stated in (`rigid_forces_scalar`, the quadrature one node at
+//! a time; the contact tables fill with the vectorised `rigid_forces`): "warm" is a
 //! decision on a soil whose contact tables earlier decisions filled, "cold" one on a soil
 //! never seen (its tables fill during the decision).
 
@@ -12,7 +14,7 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::path::Path;
 use std::time::{Duration, Instant};
 use wheel_reconfig::cli::table::simulator_by_name;
-use wheel_reconfig::physics::contact::{rigid_forces, ContactAngles, Wheel};
+use wheel_reconfig::physics::contact::{rigid_forces_scalar, ContactAngles, Wheel};
 use wheel_reconfig::physics::Soil;
 use wheel_reconfig::table::{build, candidates, Grid, OnDemand, Query, Table, TerrainKind};
 
@@ -50,7 +52,7 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("slow");
     g.sample_size(10).measurement_time(Duration::from_secs(5));
     g.bench_function("baseline_one_rigid_force_evaluation", |b| {
-        b.iter(|| rigid_forces(&soil, &wheel, black_box(angles), 0.05))
+        b.iter(|| rigid_forces_scalar(&soil, &wheel, black_box(angles), 0.05))
     });
     // The headline case (a slope between grid points), a bump at the grid's largest
     // obstacle and a descent (outside the grid).
@@ -71,7 +73,7 @@ fn benches(c: &mut Criterion) {
         let n = 20_000;
         let s = Instant::now();
         for _ in 0..n {
-            black_box(rigid_forces(&soil, &wheel, black_box(angles), 0.05));
+            black_box(rigid_forces_scalar(&soil, &wheel, black_box(angles), 0.05));
         }
         s.elapsed().as_secs_f64() / n as f64
     };

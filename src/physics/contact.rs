@@ -128,17 +128,17 @@ pub const SLIP_LIMIT: f64 = 2.0;
 /// Per-evaluation constants of the stress model.
 pub(crate) struct StressModel {
     k: f64,
-    k_rn: f64,
-    cos_f: f64,
-    sin_f: f64,
-    n: f64,
-    c: f64,
-    tan_phi: f64,
-    r_over_k: f64,
+    pub(super) k_rn: f64,
+    pub(super) cos_f: f64,
+    pub(super) sin_f: f64,
+    pub(super) n: f64,
+    pub(super) c: f64,
+    pub(super) tan_phi: f64,
+    pub(super) r_over_k: f64,
     shear_modulus_m: f64,
     /// Shear displacement j/r = arc·(θf − θ) − chord·(sin θf − sin θ) (see [`StressModel::tau`]).
-    arc: f64,
-    chord: f64,
+    pub(super) arc: f64,
+    pub(super) chord: f64,
     a: ContactAngles,
 }
 
@@ -264,12 +264,30 @@ pub fn shear_stress(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64, the
 }
 
 /// Drawbar pull, vertical force and resistive torque of a rigid wheel (4.12–4.14) for the
-/// given contact angles and slip, by Gauss–Legendre quadrature on [θr, θm] and [θm, θf].
+/// given contact angles and slip, by Gauss–Legendre quadrature on [θr, θm] and [θm, θf],
+/// four nodes at a time ([`super::rigid_quadrature`]).
+pub fn rigid_forces(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64) -> WheelForces {
+    if a.entry_rad <= a.exit_rad {
+        return WheelForces::default();
+    }
+    let m = StressModel::new(soil, wheel.radius_m, wheel.width_m, a, slip);
+    let [fx, fz, t] = super::rigid_quadrature::integrals(&m);
+    let (r, b) = (wheel.radius_m, wheel.width_m);
+    WheelForces {
+        drawbar_pull_n: r * b * fx,
+        vertical_n: r * b * fz,
+        torque_nm: r * r * b * t,
+    }
+}
+
+/// [`rigid_forces`] one node at a time with the platform's libm: the same quadrature, kept as
+/// the oracle of the vectorised one (they agree to about 1e-14 of the load) and as the
+/// benches' fixed unit of work (the evaluation the performance targets were first stated in).
 ///
 /// The rear region of (4.9) maps θ ∈ [θr, θm] linearly onto [θf, θm], which takes the rear
 /// segment's node i to the front segment's node ORDER − 1 − i: the rear normal stresses are
 /// the front ones in reverse order, so σ is computed once per node pair.
-pub fn rigid_forces(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64) -> WheelForces {
+pub fn rigid_forces_scalar(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64) -> WheelForces {
     if a.entry_rad <= a.exit_rad {
         return WheelForces::default();
     }

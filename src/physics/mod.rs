@@ -6,6 +6,7 @@ pub mod contact_table;
 pub mod elastic;
 pub mod motor;
 pub mod quadrature;
+mod rigid_quadrature;
 pub mod soil;
 
 pub use contact::{ContactAngles, Equilibrium, Wheel, WheelForces};

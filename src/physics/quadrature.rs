@@ -10,7 +10,7 @@ pub const ORDER: usize = 12;
 /// (nodes, weights) on [-1, 1], nodes ascending and mirrored exactly: node ORDER−1−i is
 /// −(node i) with the same weight (the contact integrals rely on it, see
 /// [`crate::physics::contact::rigid_forces`]).
-fn rule() -> &'static ([f64; ORDER], [f64; ORDER]) {
+pub(crate) fn rule() -> &'static ([f64; ORDER], [f64; ORDER]) {
     static RULE: OnceLock<([f64; ORDER], [f64; ORDER])> = OnceLock::new();
     RULE.get_or_init(|| {
         let degree = std::num::NonZeroUsize::new(ORDER).unwrap_or(std::num::NonZeroUsize::MIN);

@@ -26,6 +26,8 @@ const TOUCH_TOL_M: f64 = 1e-9;
 pub struct Terrain {
     /// Ground vertices, x strictly increasing; flat beyond both ends.
     pts: Vec<Vector2<f64>>,
+    /// 1 / |pts[k+1] − pts[k]|² per segment (the ground search projects onto each).
+    inv_len2: Vec<f64>,
     /// (start_m, end_m, soil index) per segment, contiguous.
     segments: Vec<(f64, f64, usize)>,
     soils: Vec<Soil>,
@@ -193,12 +195,12 @@ impl Terrain {
                 append_shape(&mut pts, &shape, RUN_IN_M, SPEC_END_M - RUN_IN_M, 0.0);
             }
         }
-        Ok(Terrain {
-            pts: extend_flat(pts),
-            segments: vec![(f64::NEG_INFINITY, f64::INFINITY, 0)],
-            soils: vec![soil],
-            name: spec.to_string(),
-        })
+        Ok(Terrain::assemble(
+            pts,
+            vec![(f64::NEG_INFINITY, f64::INFINITY, 0)],
+            vec![soil],
+            spec.to_string(),
+        ))
     }
 
     /// Reads a course file; soils named by path are resolved relative to it.
@@ -283,12 +285,7 @@ impl Terrain {
             y = pts.last().map_or(y, |p| p.y);
             segments.push((seg.start_m, seg.end_m, idx));
         }
-        Ok(Terrain {
-            pts: extend_flat(pts),
-            segments,
-            soils,
-            name: spec.name,
-        })
+        Ok(Terrain::assemble(pts, segments, soils, spec.name))
     }
 
     /// A terrain from absolute ground vertices (x strictly increasing, flat beyond both ends)
@@ -342,12 +339,34 @@ impl Terrain {
             };
             segs.push((start, end, idx));
         }
-        Ok(Terrain {
-            pts: extend_flat(vertices.iter().map(|p| Vector2::new(p[0], p[1])).collect()),
-            segments: segs,
+        Ok(Terrain::assemble(
+            vertices.iter().map(|p| Vector2::new(p[0], p[1])).collect(),
+            segs,
             soils,
-            name: name.to_string(),
-        })
+            name.to_string(),
+        ))
+    }
+
+    /// The terrain of these vertices (continued flat beyond both ends), soil segments and
+    /// soils.
+    fn assemble(
+        pts: Vec<Vector2<f64>>,
+        segments: Vec<(f64, f64, usize)>,
+        soils: Vec<Soil>,
+        name: String,
+    ) -> Terrain {
+        let pts = extend_flat(pts);
+        let inv_len2 = pts
+            .windows(2)
+            .map(|w| 1.0 / (w[1] - w[0]).norm_squared())
+            .collect();
+        Terrain {
+            pts,
+            inv_len2,
+            segments,
+            soils,
+            name,
+        }
     }
 
     /// Ground vertices (for plots).
@@ -460,11 +479,11 @@ impl Terrain {
         // The nearest segment by squared distance; only the winner pays for the root and
         // its normal.
         let mut nearest: Option<(f64, Vector2<f64>, Vector2<f64>, bool)> = None;
-        if let Some(window) = self.pts.get(lo..hi) {
-            for w in window.windows(2) {
+        if let (Some(window), Some(inv)) = (self.pts.get(lo..hi), self.inv_len2.get(lo..)) {
+            for (w, inv_len2) in window.windows(2).zip(inv) {
                 let (a, b) = (w[0], w[1]);
                 let ab = b - a;
-                let u = (centre - a).dot(&ab) / ab.norm_squared();
+                let u = (centre - a).dot(&ab) * inv_len2;
                 let t = u.clamp(0.0, 1.0);
                 let p = a + ab * t;
                 let d2 = (centre - p).norm_squared();
