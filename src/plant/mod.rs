@@ -21,6 +21,6 @@ pub use dynamics::{
 };
 pub use geometry::{Geometry, MassModel, Masses, StaticLoads};
 pub use metrics::{StuckDetector, STUCK_PROGRESS_M, STUCK_SLIP, STUCK_WINDOW_S};
-pub use sim::{run, Drive, Plant, RunMetrics, RunResult, Setup, Start};
+pub use sim::{run, Drive, Plant, RunMetrics, RunResult, RunSums, Setup, Start};
 pub use state::{PlantState, WheelState};
 pub use terrain::Terrain;

@@ -79,15 +79,24 @@ pub struct RunMetrics {
     pub duty_pct: [f64; 3],
 }
 
+/// The sums behind the run metrics, over every step since t = 0.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RunSums {
+    pub steps: u64,
+    /// Σ slip over the steps each wheel was in contact, and how many those were.
+    pub slip_sum: [f64; 3],
+    pub slip_n: [u64; 3],
+    /// Σ power·dt, J.
+    pub energy_j: f64,
+    /// Σ EGP over the wheel-steps in contact, and how many those were.
+    pub egp_sum: f64,
+    pub egp_n: u64,
+}
+
 #[derive(Debug, Clone, Default)]
 struct Accum {
-    steps: u64,
-    slip_sum: [f64; 3],
-    slip_n: [u64; 3],
+    sums: RunSums,
     slip_max: [f64; 3],
-    energy: f64,
-    egp_sum: f64,
-    egp_n: u64,
     stuck: StuckDetector,
 }
 
@@ -555,8 +564,13 @@ impl Plant {
     }
 
     /// Metrics over the steps taken so far.
+    /// The sums the run metrics are made of.
+    pub fn sums(&self) -> RunSums {
+        self.acc.sums
+    }
+
     pub fn metrics(&self) -> RunMetrics {
-        let a = &self.acc;
+        let a = &self.acc.sums;
         let t = self.time.max(1e-12);
         let distance = self.out.pivot_b_m[0] - self.x0;
         let mean = |i: usize| a.slip_sum[i] / (a.slip_n[i].max(1) as f64);
@@ -566,11 +580,11 @@ impl Plant {
             distance_m: distance,
             mean_speed_mps: distance / t,
             mean_slip: [mean(0), mean(1), mean(2)],
-            max_slip: a.slip_max,
-            energy_j: a.energy,
-            mean_power_w: a.energy / t,
+            max_slip: self.acc.slip_max,
+            energy_j: a.energy_j,
+            mean_power_w: a.energy_j / t,
             mean_egp_pa: a.egp_sum / (a.egp_n.max(1) as f64),
-            stuck: a.stuck.ever_stuck(),
+            stuck: self.acc.stuck.ever_stuck(),
             final_pitch_deg: self.out.pitch_deg,
             duty_pct: self.duty,
         }
@@ -645,16 +659,17 @@ fn observe_into(
 impl Accum {
     /// Adds one step's outputs `o` (step `dt`, ending at `time_s` under `duty`).
     fn add(&mut self, o: &PlantState, dt: f64, time_s: f64, duty: &[f64; 3]) {
-        self.steps += 1;
-        self.energy += o.power_w * dt;
+        let a = &mut self.sums;
+        a.steps += 1;
+        a.energy_j += o.power_w * dt;
         for (i, w) in o.wheels.iter().enumerate() {
             if w.in_contact {
-                self.slip_sum[i] += w.slip;
-                self.slip_n[i] += 1;
-                self.egp_sum += w.egp_pa;
-                self.egp_n += 1;
+                a.slip_sum[i] += w.slip;
+                a.slip_n[i] += 1;
+                a.egp_sum += w.egp_pa;
+                a.egp_n += 1;
             }
-            if w.in_contact && (self.slip_n[i] == 1 || w.slip > self.slip_max[i]) {
+            if w.in_contact && (a.slip_n[i] == 1 || w.slip > self.slip_max[i]) {
                 self.slip_max[i] = w.slip;
             }
         }

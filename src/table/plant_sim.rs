@@ -12,7 +12,9 @@ use super::grid::{Candidate, RunSpec, TerrainKind};
 use super::score::Metrics;
 use crate::error::{Error, Result};
 use crate::physics::{ContactModel, Soil};
-use crate::plant::{Drive, Plant, PlantState, RoverConfig, Setup, Start, Terrain, STUCK_SLIP};
+use crate::plant::{
+    Drive, Plant, PlantState, RoverConfig, RunSums, Setup, Start, Terrain, STUCK_SLIP,
+};
 
 /// Steps between polls of the cancel flag.
 const CANCEL_POLL_STEPS: u64 = 64;
@@ -100,11 +102,16 @@ impl CandidateSimulator for PlantSimulator {
             }
             match plant.step() {
                 Ok(out) if self.early_stop => {
-                    settle.add(out, run.dt_s);
+                    settle.add(out);
                     if (n + 1) % window == 0 && settle.close_window(out) {
                         let remaining = steps - (n + 1);
                         if remaining > 0 && ground_stays(&plant, remaining as f64 * run.dt_s) {
-                            return Ok(settle.completed(remaining, plant.metrics().stuck));
+                            return Ok(settle.completed(
+                                &plant.sums(),
+                                run.dt_s,
+                                remaining,
+                                plant.metrics().stuck,
+                            ));
                         }
                     }
                 }
@@ -167,17 +174,10 @@ impl CandidateSimulator for PlantSimulator {
     }
 }
 
-/// Sums behind the run metrics (as the plant accumulates them) and the means of the last two
-/// windows of steps.
+/// The means of the last two windows of steps (the run's own sums are the plant's,
+/// [`Plant::sums`]).
 #[derive(Debug, Clone, Default)]
 struct Settling {
-    steps: u64,
-    slip_sum: [f64; 3],
-    slip_n: [u64; 3],
-    egp_sum: f64,
-    egp_n: u64,
-    energy: f64,
-    dt: f64,
     /// Current window: Σ slip per wheel, Σ egp, Σ power, steps, all wheels in contact.
     win: ([f64; 3], f64, f64, u64, bool),
     /// Means of the last closed window: slip per wheel, egp per wheel-step, power.
@@ -187,19 +187,12 @@ struct Settling {
 }
 
 impl Settling {
-    fn add(&mut self, o: &PlantState, dt: f64) {
-        self.dt = dt;
-        self.steps += 1;
-        self.energy += o.power_w * dt;
+    fn add(&mut self, o: &PlantState) {
         if self.win.3 == 0 {
             self.win.4 = true;
         }
         for (i, w) in o.wheels.iter().enumerate() {
             if w.in_contact {
-                self.slip_sum[i] += w.slip;
-                self.slip_n[i] += 1;
-                self.egp_sum += w.egp_pa;
-                self.egp_n += 1;
                 self.win.0[i] += w.slip;
                 self.win.1 += w.egp_pa;
             } else {
@@ -237,19 +230,20 @@ impl Settling {
         self.steady.is_some()
     }
 
-    /// The metrics of the whole run, the `remaining` steps taken as the last window.
-    fn completed(&self, remaining: u64, stuck: bool) -> Metrics {
+    /// The metrics of the whole run of steps `dt` whose sums so far are `sums`, the
+    /// `remaining` steps taken as the last window.
+    fn completed(&self, sums: &RunSums, dt: f64, remaining: u64, stuck: bool) -> Metrics {
         let (slip, egp, power) = self.steady.unwrap_or(([0.0; 3], 0.0, 0.0));
         let r = remaining as f64;
         let mean_slip: f64 = (0..3)
             .map(|i| {
-                ((self.slip_sum[i] + slip[i] * r) / (self.slip_n[i] as f64 + r).max(1.0)).abs()
+                ((sums.slip_sum[i] + slip[i] * r) / (sums.slip_n[i] as f64 + r).max(1.0)).abs()
             })
             .sum::<f64>()
             / 3.0;
-        let egp_pa = (self.egp_sum + egp * 3.0 * r) / (self.egp_n as f64 + 3.0 * r).max(1.0);
-        let t = (self.steps as f64 + r) * self.dt;
-        let power_w = (self.energy + power * r * self.dt) / t.max(1e-12);
+        let egp_pa = (sums.egp_sum + egp * 3.0 * r) / (sums.egp_n as f64 + 3.0 * r).max(1.0);
+        let t = (sums.steps as f64 + r) * dt;
+        let power_w = (sums.energy_j + power * r * dt) / t.max(1e-12);
         Metrics {
             slip: mean_slip,
             egp_pa,
