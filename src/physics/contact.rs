@@ -9,6 +9,7 @@
 use serde::Serialize;
 
 use super::quadrature;
+use super::rigid_quadrature::StressNodes;
 use super::soil::Soil;
 use crate::error::{in_range, positive, Error, Result};
 
@@ -125,17 +126,43 @@ pub fn slip_ratio(rim_speed_mps: f64, ground_speed_mps: f64) -> f64 {
 /// Kinematic bound of [`slip_ratio`]: |s| ≤ 2.
 pub const SLIP_LIMIT: f64 = 2.0;
 
-/// Per-evaluation constants of the stress model.
-pub(crate) struct StressModel {
-    k: f64,
+/// The constants of the stress model that depend only on the soil and the wheel: a contact
+/// table computes them once for all its nodes.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct WheelOnSoil {
+    pub(super) radius_m: f64,
+    pub(super) width_m: f64,
+    pub(super) k: f64,
     pub(super) k_rn: f64,
-    pub(super) cos_f: f64,
-    pub(super) sin_f: f64,
     pub(super) n: f64,
     pub(super) c: f64,
     pub(super) tan_phi: f64,
     pub(super) r_over_k: f64,
-    shear_modulus_m: f64,
+    pub(super) shear_modulus_m: f64,
+}
+
+impl WheelOnSoil {
+    pub(crate) fn new(soil: &Soil, radius_m: f64, width_m: f64) -> WheelOnSoil {
+        WheelOnSoil {
+            radius_m,
+            width_m,
+            k: soil.k_eq(width_m),
+            k_rn: soil.k_eq(width_m) * radius_m.powf(soil.n),
+            n: soil.n,
+            c: soil.cohesion_pa,
+            tan_phi: soil.friction_angle_rad().tan(),
+            r_over_k: radius_m / soil.shear_modulus_m,
+            shear_modulus_m: soil.shear_modulus_m,
+        }
+    }
+}
+
+/// Per-evaluation constants of the stress model.
+pub(crate) struct StressModel {
+    /// The wheel's and soil's constants.
+    pub(super) w: WheelOnSoil,
+    pub(super) cos_f: f64,
+    pub(super) sin_f: f64,
     /// Shear displacement j/r = arc·(θf − θ) − chord·(sin θf − sin θ) (see [`StressModel::tau`]).
     pub(super) arc: f64,
     pub(super) chord: f64,
@@ -150,20 +177,24 @@ impl StressModel {
         a: ContactAngles,
         slip: f64,
     ) -> Self {
-        let a = ContactAngles {
-            max_stress_rad: a.max_stress_rad.max(a.exit_rad).min(a.entry_rad),
-            ..a
-        };
+        let a = Self::held(a);
+        let (sin_f, cos_f) = (a.entry_rad.sin(), a.entry_rad.cos());
+        Self::on(
+            &WheelOnSoil::new(soil, radius_m, width_m),
+            a,
+            sin_f,
+            cos_f,
+            slip,
+        )
+    }
+
+    /// The model of wheel-on-soil `w` at angles `a` (θm held inside [θr, θf]) whose entry
+    /// angle has sine `sin_f` and cosine `cos_f`, at `slip`.
+    pub(crate) fn on(w: &WheelOnSoil, a: ContactAngles, sin_f: f64, cos_f: f64, slip: f64) -> Self {
         StressModel {
-            k: soil.k_eq(width_m),
-            k_rn: soil.k_eq(width_m) * radius_m.powf(soil.n),
-            cos_f: a.entry_rad.cos(),
-            sin_f: a.entry_rad.sin(),
-            n: soil.n,
-            c: soil.cohesion_pa,
-            tan_phi: soil.friction_angle_rad().tan(),
-            r_over_k: radius_m / soil.shear_modulus_m,
-            shear_modulus_m: soil.shear_modulus_m,
+            w: *w,
+            cos_f,
+            sin_f,
             arc: if slip < 0.0 { 1.0 + slip } else { 1.0 },
             chord: if slip < 0.0 { 1.0 } else { 1.0 - slip },
             a,
@@ -173,18 +204,18 @@ impl StressModel {
     /// Normal stress σ(θ) (4.9): front region θm ≤ θ ≤ θf, and the rear region mapped onto it.
     #[inline]
     fn sigma(&self, theta: f64) -> f64 {
-        self.k_rn * self.sinkage_shape(theta)
+        self.w.k_rn * self.sinkage_shape(theta)
     }
 
     /// σ(θ) / r^n: the soil modulus times the bracket of (4.9)/(4.19) raised to n.
     #[inline]
     pub(crate) fn sigma_per_radius_pow_n(&self, theta: f64) -> f64 {
-        self.k * self.sinkage_shape(theta)
+        self.w.k * self.sinkage_shape(theta)
     }
 
     /// Sinkage exponent n.
     pub(crate) fn n(&self) -> f64 {
-        self.n
+        self.w.n
     }
 
     /// σ (4.9) in the front region θm ≤ θ ≤ θf, from cos θ.
@@ -192,7 +223,7 @@ impl StressModel {
     fn front_sigma(&self, cos_t: f64) -> f64 {
         let base = cos_t - self.cos_f;
         if base > 0.0 {
-            self.k_rn * base.powf(self.n)
+            self.w.k_rn * base.powf(self.w.n)
         } else {
             0.0
         }
@@ -211,7 +242,7 @@ impl StressModel {
         };
         let base = equivalent.cos() - self.cos_f;
         if base > 0.0 {
-            base.powf(self.n)
+            base.powf(self.w.n)
         } else {
             0.0
         }
@@ -229,25 +260,33 @@ impl StressModel {
     /// distance it slid (docs/contact_regimes.md).
     #[inline]
     fn tau(&self, theta: f64, sin_t: f64, sigma: f64) -> f64 {
-        self.tau_with(theta, sin_t, sigma, self.r_over_k)
+        self.tau_with(theta, sin_t, sigma, self.w.r_over_k)
     }
 
     /// τ(θ) with the rim radius r(θ) of a deformed wheel in the Janosi exponent (4.20).
     #[inline]
     pub(crate) fn tau_at_radius(&self, theta: f64, sin_t: f64, sigma: f64, radius_m: f64) -> f64 {
-        self.tau_with(theta, sin_t, sigma, radius_m / self.shear_modulus_m)
+        self.tau_with(theta, sin_t, sigma, radius_m / self.w.shear_modulus_m)
     }
 
     #[inline]
     fn tau_with(&self, theta: f64, sin_t: f64, sigma: f64, r_over_k: f64) -> f64 {
         let j = self.arc * (self.a.entry_rad - theta) - self.chord * (self.sin_f - sin_t);
-        let limit = self.c + sigma * self.tan_phi;
+        let limit = self.w.c + sigma * self.w.tan_phi;
         limit * (1.0 - (-r_over_k * j.abs()).exp()).copysign(j)
     }
 
     /// The contact angles in use (θm held inside [θr, θf]).
     pub(crate) fn angles(&self) -> ContactAngles {
         self.a
+    }
+
+    /// `a` with θm held inside [θr, θf], as the stress model uses it.
+    pub(crate) fn held(a: ContactAngles) -> ContactAngles {
+        ContactAngles {
+            max_stress_rad: a.max_stress_rad.max(a.exit_rad).min(a.entry_rad),
+            ..a
+        }
     }
 }
 
@@ -267,12 +306,33 @@ pub fn shear_stress(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64, the
 /// given contact angles and slip, by Gauss–Legendre quadrature on [θr, θm] and [θm, θf],
 /// four nodes at a time ([`super::rigid_quadrature`]).
 pub fn rigid_forces(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64) -> WheelForces {
-    if a.entry_rad <= a.exit_rad {
+    let Some(nodes) = stress_nodes(soil, a) else {
         return WheelForces::default();
-    }
-    let m = StressModel::new(soil, wheel.radius_m, wheel.width_m, a, slip);
-    let [fx, fz, t] = super::rigid_quadrature::integrals(&m);
-    let (r, b) = (wheel.radius_m, wheel.width_m);
+    };
+    let on_soil = WheelOnSoil::new(soil, wheel.radius_m, wheel.width_m);
+    rigid_forces_on(&on_soil, slip, Some(&nodes))
+}
+
+/// The wheel-independent nodes of [`rigid_forces`] on `soil` at angles `a` (`None` without
+/// contact, θf ≤ θr): one soil's contact tables share them.
+pub(crate) fn stress_nodes(soil: &Soil, a: ContactAngles) -> Option<StressNodes> {
+    (a.entry_rad > a.exit_rad).then(|| StressNodes::new(StressModel::held(a), soil.n))
+}
+
+/// [`rigid_forces`] of the wheel of `w` at `slip` on the nodes [`stress_nodes`] made for its
+/// soil and the contact angles (bit for bit the same).
+pub(crate) fn rigid_forces_on(
+    w: &WheelOnSoil,
+    slip: f64,
+    nodes: Option<&StressNodes>,
+) -> WheelForces {
+    let Some(nodes) = nodes else {
+        return WheelForces::default();
+    };
+    let (sin_f, cos_f) = nodes.entry_sin_cos();
+    let m = StressModel::on(w, nodes.angles(), sin_f, cos_f, slip);
+    let [fx, fz, t] = super::rigid_quadrature::integrals(&m, nodes);
+    let (r, b) = (w.radius_m, w.width_m);
     WheelForces {
         drawbar_pull_n: r * b * fx,
         vertical_n: r * b * fz,

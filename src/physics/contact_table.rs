@@ -1,21 +1,27 @@
 //! Tabulated rigid-wheel contact: the resultants of (4.12–4.14) for one soil and one wheel as
 //! smooth functions of entry angle θf and slip s, interpolated from the quadrature of
-//! [`rigid_forces`] on a fixed (θf, s) grid (the look-up contact model of Seegmiller & Kelly
-//! 2016; docs/contact_model.md).
+//! [`rigid_forces`](super::contact::rigid_forces) on a fixed (θf, s) grid (the look-up
+//! contact model of Seegmiller & Kelly 2016; docs/contact_model.md).
 //!
-//! Grid nodes are computed on first use, one at a time, and kept: a run touches only the few
-//! cells its wheels pass through, so a table costs a few dozen quadratures, not thousands.
+//! Grid nodes are computed on first use, one at a time, and kept: a run touches only the
+//! cells its wheels pass through, a few dozen nodes on flat ground, a few thousand over a
+//! bump. The wheel-independent half of each node's quadrature (sines, cosines and the
+//! bracket's power of (4.9)) is made once per soil and shared by that soil's tables.
 //! The interpolant is bicubic Catmull–Rom (tensor product): it passes through every node,
 //! is C¹ in both variables, and its slip derivative — the one the plant's implicit step uses —
 //! is continuous. Tables are shared between threads and plants through a bounded cache keyed
 //! by the soil's parameters and the wheel's radius and width, bit for bit.
 
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock, Weak};
 
 use serde::{Deserialize, Serialize};
 
-use super::contact::{rigid_forces, ContactAngles, Wheel, WheelForces, MAX_ENTRY_RAD, SLIP_LIMIT};
+use super::contact::{
+    rigid_forces_on, stress_nodes, ContactAngles, Wheel, WheelForces, WheelOnSoil, MAX_ENTRY_RAD,
+    SLIP_LIMIT,
+};
+use super::rigid_quadrature::StressNodes;
 use super::soil::Soil;
 
 /// Which rigid-wheel contact model the plant evaluates.
@@ -79,14 +85,100 @@ const CACHE_BUDGET_BYTES: usize = 48 << 20;
 const CACHE_MAX_TABLES: usize = 256;
 
 /// One tile of grid nodes, each computed on first use.
-struct Tile([OnceLock<[f64; 3]>; TILE * TILE]);
+struct Tile(Box<[OnceLock<[f64; 3]>; TILE * TILE]>);
 
 /// The 4 × 4 nodes around each cell of a tile (Fx, Fz, T), gathered on the cell's first use
 /// so that a look-up reads one contiguous block.
-struct CellTile([OnceLock<[[f64; 3]; 16]>; CELL_TILE * CELL_TILE]);
+struct CellTile(Box<[OnceLock<[[f64; 3]; 16]>; CELL_TILE * CELL_TILE]>);
 
 /// Cells along each side of a tile of gathered stencils (≈ 6 KB each).
 const CELL_TILE: usize = 4;
+
+/// A tile of `N` empty cells, made in place on the heap (not on the stack and moved).
+fn empty_cells<T, const N: usize>() -> Box<[OnceLock<T>; N]> {
+    let cells: Box<[OnceLock<T>]> = (0..N).map(|_| OnceLock::new()).collect();
+    // (The length is N by construction; the fallback is never taken.)
+    cells
+        .try_into()
+        .unwrap_or_else(|_| Box::new(std::array::from_fn(|_| OnceLock::new())))
+}
+
+/// Heap bytes of such a tile.
+fn heap_bytes<T, const N: usize>() -> usize {
+    std::mem::size_of::<[OnceLock<T>; N]>()
+}
+
+/// Nodes along each side of a tile of a soil's shared stress nodes (≈ 8 KB each).
+const STRESS_TILE: usize = 4;
+/// Nodes in such a tile.
+const STRESS_N: usize = STRESS_TILE * STRESS_TILE;
+
+/// One tile of a soil's stress nodes, each made on first use (`None`: no contact there).
+struct StressTile(Box<[OnceLock<Option<StressNodes>>; STRESS_N]>);
+
+/// The wheel-independent stress nodes ([`StressNodes`]: the sines, cosines and the
+/// bracket's power of (4.9), the costlier part of a quadrature) of one soil at the grid's
+/// (θf, s) nodes, made on first use and shared by every table of that soil: the nine
+/// candidates of an on-demand decision, or the radius-grid tables of a reshaping wheel,
+/// pay for them once per node instead of once per wheel.
+struct SoilStress {
+    soil: [u64; 9],
+    tiles_per_row: usize,
+    tiles: Box<[OnceLock<StressTile>]>,
+    /// Heap bytes held (index array and the tiles allocated so far).
+    bytes: AtomicUsize,
+}
+
+impl SoilStress {
+    /// The stress nodes of `soil`: the ones a live table of that soil already holds, or new.
+    fn shared(soil: &Soil, n_entry: usize, n_slip: usize) -> Arc<SoilStress> {
+        static LIVE: OnceLock<Mutex<Vec<Weak<SoilStress>>>> = OnceLock::new();
+        let key = soil.contact_bits();
+        let live = LIVE.get_or_init(|| Mutex::new(Vec::new()));
+        // (A poisoned lock only means another thread panicked holding it; the list is whole.)
+        let mut list = live.lock().unwrap_or_else(|p| p.into_inner());
+        list.retain(|w| w.strong_count() > 0);
+        if let Some(found) = list
+            .iter()
+            .filter_map(Weak::upgrade)
+            .find(|s| s.soil == key)
+        {
+            return found;
+        }
+        let tiles_per_row = n_slip.div_ceil(STRESS_TILE);
+        let n_tiles = n_entry.div_ceil(STRESS_TILE) * tiles_per_row;
+        let stress = Arc::new(SoilStress {
+            soil: key,
+            tiles_per_row,
+            tiles: (0..n_tiles).map(|_| OnceLock::new()).collect(),
+            bytes: AtomicUsize::new(n_tiles * std::mem::size_of::<OnceLock<StressTile>>()),
+        });
+        list.push(Arc::downgrade(&stress));
+        stress
+    }
+
+    /// The nodes at grid node (i, j) of `soil` (the soil these nodes are keyed by).
+    fn at(&self, soil: &Soil, i: usize, j: usize) -> Option<&StressNodes> {
+        let tile = self.tiles[(i / STRESS_TILE) * self.tiles_per_row + j / STRESS_TILE]
+            .get_or_init(|| {
+                self.bytes.fetch_add(
+                    heap_bytes::<Option<StressNodes>, STRESS_N>(),
+                    Ordering::Relaxed,
+                );
+                StressTile(empty_cells())
+            });
+        tile.0[(i % STRESS_TILE) * STRESS_TILE + j % STRESS_TILE]
+            .get_or_init(|| {
+                let (t, s) = (ContactTable::entry_at(i), ContactTable::slip_at(j));
+                stress_nodes(soil, ContactAngles::from_entry(soil, t, s))
+            })
+            .as_ref()
+    }
+
+    fn bytes(&self) -> usize {
+        self.bytes.load(Ordering::Relaxed)
+    }
+}
 
 /// Identity of a table: the soil's model parameters and the wheel, bit for bit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -123,11 +215,15 @@ pub struct ContactTable {
     n_slip: usize,
     /// Tiles per row of the grid (along slip).
     tiles_per_row: usize,
-    tiles: Box<[OnceLock<Box<Tile>>]>,
-    cells: Box<[OnceLock<Box<CellTile>>]>,
+    tiles: Box<[OnceLock<Tile>]>,
+    cells: Box<[OnceLock<CellTile>]>,
     cell_tiles_per_row: usize,
-    /// Heap bytes held (index arrays and the tiles allocated so far).
+    /// Heap bytes held (index arrays and the tiles allocated so far), not counting `stress`.
     bytes: AtomicUsize,
+    /// The stress nodes this table shares with the other tables of its soil.
+    stress: Arc<SoilStress>,
+    /// The stress model's constants of this wheel on this soil.
+    on_soil: WheelOnSoil,
 }
 
 impl std::fmt::Debug for ContactTable {
@@ -177,8 +273,8 @@ impl ContactTable {
         let tiles_per_row = n_slip.div_ceil(TILE);
         let n_tiles = n_entry.div_ceil(TILE) * tiles_per_row;
         let n_cells = n_entry.div_ceil(CELL_TILE) * n_slip.div_ceil(CELL_TILE);
-        let bytes = n_tiles * std::mem::size_of::<OnceLock<Box<Tile>>>()
-            + n_cells * std::mem::size_of::<OnceLock<Box<CellTile>>>();
+        let bytes = n_tiles * std::mem::size_of::<OnceLock<Tile>>()
+            + n_cells * std::mem::size_of::<OnceLock<CellTile>>();
         ContactTable {
             key: TableKey::new(soil, wheel),
             soil: soil.clone(),
@@ -190,6 +286,8 @@ impl ContactTable {
             cells: (0..n_cells).map(|_| OnceLock::new()).collect(),
             cell_tiles_per_row: n_slip.div_ceil(CELL_TILE),
             bytes: AtomicUsize::new(bytes),
+            stress: SoilStress::shared(soil, n_entry, n_slip),
+            on_soil: WheelOnSoil::new(soil, wheel.radius_m, wheel.width_m),
         }
     }
 
@@ -209,23 +307,48 @@ impl ContactTable {
         }
         let table = Arc::new(ContactTable::new(soil, wheel));
         list.push(Arc::clone(&table));
-        // Tables grow as they fill: the budget is checked against their size now.
-        let mut held: usize = list.iter().map(|t| t.bytes()).sum();
-        while list.len() > 1 && (held > CACHE_BUDGET_BYTES || list.len() > CACHE_MAX_TABLES) {
-            held = held.saturating_sub(list.remove(0).bytes());
+        // Tables grow as they fill: the budget is checked against their size now, with each
+        // soil's shared stress nodes counted once.
+        while list.len() > 1
+            && (Self::held(&list) > CACHE_BUDGET_BYTES || list.len() > CACHE_MAX_TABLES)
+        {
+            list.remove(0);
         }
         table
     }
 
-    /// Heap bytes this table holds now (it grows as nodes are computed).
+    /// Heap bytes this table holds now (it grows as nodes are computed), not counting the
+    /// stress nodes it shares with its soil's other tables ([`ContactTable::stress_bytes`]).
     pub fn bytes(&self) -> usize {
         self.bytes.load(Ordering::Relaxed)
     }
 
-    fn allocated<T>(&self, tile: T) -> Box<T> {
+    /// Heap bytes of the stress nodes this table shares with its soil's other tables.
+    pub fn stress_bytes(&self) -> usize {
+        self.stress.bytes()
+    }
+
+    /// Bytes `tables` hold, each soil's shared stress nodes once.
+    fn held(tables: &[Arc<ContactTable>]) -> usize {
+        let own: usize = tables.iter().map(|t| t.bytes()).sum();
+        let shared: usize = tables
+            .iter()
+            .enumerate()
+            .filter(|(k, t)| {
+                !tables[..*k]
+                    .iter()
+                    .any(|u| Arc::ptr_eq(&u.stress, &t.stress))
+            })
+            .map(|(_, t)| t.stress.bytes())
+            .sum();
+        own + shared
+    }
+
+    /// A tile of `N` empty cells, counted in this table's bytes.
+    fn allocated<T, const N: usize>(&self) -> Box<[OnceLock<T>; N]> {
         self.bytes
-            .fetch_add(std::mem::size_of::<T>(), Ordering::Relaxed);
-        Box::new(tile)
+            .fetch_add(heap_bytes::<T, N>(), Ordering::Relaxed);
+        empty_cells()
     }
 
     pub fn key(&self) -> TableKey {
@@ -255,18 +378,14 @@ impl ContactTable {
         (-SLIP_LIMIT + j as f64 * SLIP_STEP).clamp(-SLIP_LIMIT, SLIP_LIMIT)
     }
 
-    /// The quadrature at node (i, j): exactly what [`rigid_forces`] gives there.
+    /// The quadrature at node (i, j), on the soil's shared stress nodes: exactly what
+    /// [`rigid_forces`](super::contact::rigid_forces) gives there.
     fn node(&self, i: usize, j: usize) -> [f64; 3] {
         let tile = self.tiles[(i / TILE) * self.tiles_per_row + j / TILE]
-            .get_or_init(|| self.allocated(Tile(std::array::from_fn(|_| OnceLock::new()))));
+            .get_or_init(|| Tile(self.allocated()));
         *tile.0[(i % TILE) * TILE + j % TILE].get_or_init(|| {
-            let (t, s) = (Self::entry_at(i), Self::slip_at(j));
-            let f = rigid_forces(
-                &self.soil,
-                &self.wheel,
-                ContactAngles::from_entry(&self.soil, t, s),
-                s,
-            );
+            let nodes = self.stress.at(&self.soil, i, j);
+            let f = rigid_forces_on(&self.on_soil, Self::slip_at(j), nodes);
             [f.drawbar_pull_n, f.vertical_n, f.torque_nm]
         })
     }
@@ -302,7 +421,7 @@ impl ContactTable {
     /// The 16 nodes (i − 1 … i + 2) × (j − 1 … j + 2) around cell (i, j), row by row.
     fn stencil(&self, i: usize, j: usize) -> &[[f64; 3]; 16] {
         let tile = self.cells[(i / CELL_TILE) * self.cell_tiles_per_row + j / CELL_TILE]
-            .get_or_init(|| self.allocated(CellTile(std::array::from_fn(|_| OnceLock::new()))));
+            .get_or_init(|| CellTile(self.allocated()));
         tile.0[(i % CELL_TILE) * CELL_TILE + j % CELL_TILE].get_or_init(|| {
             std::array::from_fn(|k| {
                 self.node_ext(
@@ -417,6 +536,7 @@ impl ContactTable {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::contact::rigid_forces;
 
     fn close(a: f64, b: f64, rel: f64, abs: f64) -> bool {
         (a - b).abs() <= rel * b.abs().max(a.abs()) + abs
@@ -521,8 +641,41 @@ mod tests {
         assert_eq!((cells, table.nodes_computed()), (1, 16));
         assert_eq!(
             table.bytes(),
-            empty + tiles * std::mem::size_of::<Tile>() + std::mem::size_of::<CellTile>()
+            empty
+                + tiles * heap_bytes::<[f64; 3], { TILE * TILE }>()
+                + heap_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>()
         );
+    }
+
+    /// The tables of one soil share its stress nodes; a node a table makes on stress nodes
+    /// another wheel's table made is still exactly its own wheel's quadrature; the shared
+    /// nodes go when the soil's last table goes.
+    #[test]
+    fn tables_of_one_soil_share_its_stress_nodes_bit_for_bit() {
+        let mut soil = Soil::builtin("mars_simulant").unwrap();
+        // (A soil no other test makes tables of.)
+        soil.kphi *= 1.0 + 3e-9;
+        let a = ContactTable::new(&soil, &Wheel::new(0.13, 0.25).unwrap());
+        let b = ContactTable::new(&soil, &Wheel::new(0.17, 0.16).unwrap());
+        let other = ContactTable::new(&Soil::builtin("dry_sand").unwrap(), &b.wheel);
+        assert!(Arc::ptr_eq(&a.stress, &b.stress));
+        assert!(!Arc::ptr_eq(&a.stress, &other.stress));
+        // Driving, braking, the grid's corners and θf = 0 (no contact).
+        let nodes = [(40, 220), (41, 230), (80, 150), (1, 400), (0, 0), (280, 0)];
+        for (i, j) in nodes {
+            a.node(i, j);
+        }
+        let made = a.stress_bytes();
+        for (i, j) in nodes {
+            let (t, s) = (ContactTable::entry_at(i), ContactTable::slip_at(j));
+            let e = rigid_forces(&soil, &b.wheel, ContactAngles::from_entry(&soil, t, s), s);
+            let want = [e.drawbar_pull_n, e.vertical_n, e.torque_nm].map(f64::to_bits);
+            assert_eq!(b.node(i, j).map(f64::to_bits), want, "node ({i}, {j})");
+        }
+        assert_eq!(b.stress_bytes(), made, "b made stress nodes of its own");
+        let shared = Arc::downgrade(&a.stress);
+        drop((a, b));
+        assert!(shared.upgrade().is_none());
     }
 
     #[test]

@@ -5,7 +5,7 @@
 
 use wide::{f64x4, CmpGt, CmpLt};
 
-use super::contact::StressModel;
+use super::contact::{ContactAngles, StressModel};
 use super::quadrature::{self, ORDER};
 
 const LANES: usize = 4;
@@ -16,59 +16,129 @@ const _: () = assert!(ORDER.is_multiple_of(LANES), "the rule fills whole vectors
 /// Below this exponent exp underflows to zero (kept inside the vector exp's range).
 const EXP_FLOOR: f64 = -700.0;
 
-/// ∫ (τ cos θ − σ sin θ), ∫ (τ sin θ + σ cos θ) and ∫ τ over [θr, θf] (per r·b, r·b, r²·b).
+/// The wheel-independent part of one quadrature at one soil and contact angles: the
+/// sines and cosines of the 24 nodes and, at the front nodes, the bracket of (4.9)
+/// [cos θ − cos θf]ⁿ (zero where it is not positive). Every wheel on that soil at those
+/// angles integrates the same nodes, so a soil's contact tables share them
+/// ([`super::contact_table`]); the bracket's power is the costliest part of a quadrature.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct StressNodes {
+    /// Contact angles, θm held inside [θr, θf].
+    angles: ContactAngles,
+    /// sin θf, cos θf.
+    entry_sin_cos: (f64, f64),
+    /// Front segment [θm, θf], then rear [θr, θm].
+    sin: [f64x4; 2 * CHUNKS],
+    cos: [f64x4; 2 * CHUNKS],
+    /// [cos θ − cos θf]ⁿ at the front nodes.
+    shape: [f64x4; CHUNKS],
+    rear: bool,
+}
+
+/// The nodes' angles and weights on [lo, hi], one vector of the rule at a time.
+#[inline]
+fn segment(lo: f64, hi: f64) -> impl Fn(usize) -> (f64x4, f64x4) {
+    let (x, w) = quadrature::rule();
+    let (mid, half) = (f64x4::splat(0.5 * (lo + hi)), f64x4::splat(0.5 * (hi - lo)));
+    move |k| {
+        let xk = f64x4::from([x[4 * k], x[4 * k + 1], x[4 * k + 2], x[4 * k + 3]]);
+        let wk = f64x4::from([w[4 * k], w[4 * k + 1], w[4 * k + 2], w[4 * k + 3]]);
+        (mid + half * xk, wk * half)
+    }
+}
+
+impl StressNodes {
+    /// The nodes of soil exponent `n` at angles `a` (θm already held inside [θr, θf],
+    /// θf > θr).
+    pub(crate) fn new(a: ContactAngles, n: f64) -> StressNodes {
+        let splat = f64x4::splat;
+        let zero = f64x4::ZERO;
+        let entry_sin_cos = (a.entry_rad.sin(), a.entry_rad.cos());
+        let cos_f = splat(entry_sin_cos.1);
+        let mut nodes = StressNodes {
+            angles: a,
+            entry_sin_cos,
+            sin: [zero; 2 * CHUNKS],
+            cos: [zero; 2 * CHUNKS],
+            shape: [zero; CHUNKS],
+            rear: a.max_stress_rad > a.exit_rad,
+        };
+        let front = segment(a.max_stress_rad, a.entry_rad);
+        for k in 0..CHUNKS {
+            let (sin_t, cos_t) = front(k).0.sin_cos();
+            let base = cos_t - cos_f;
+            let power = base.max(splat(f64::MIN_POSITIVE)).pow_f64x4(splat(n));
+            nodes.sin[k] = sin_t;
+            nodes.cos[k] = cos_t;
+            nodes.shape[k] = base.cmp_gt(zero).blend(power, zero);
+        }
+        if nodes.rear {
+            let rear = segment(a.exit_rad, a.max_stress_rad);
+            for k in 0..CHUNKS {
+                let (sin_t, cos_t) = rear(k).0.sin_cos();
+                nodes.sin[CHUNKS + k] = sin_t;
+                nodes.cos[CHUNKS + k] = cos_t;
+            }
+        }
+        nodes
+    }
+
+    /// The angles the nodes were made for.
+    pub(crate) fn angles(&self) -> ContactAngles {
+        self.angles
+    }
+
+    /// sin θf and cos θf of those angles.
+    pub(crate) fn entry_sin_cos(&self) -> (f64, f64) {
+        self.entry_sin_cos
+    }
+}
+
+/// ∫ (τ cos θ − σ sin θ), ∫ (τ sin θ + σ cos θ) and ∫ τ over [θr, θf] (per r·b, r·b, r²·b)
+/// of the wheel and slip of `m` on the nodes of its soil and angles.
 ///
 /// The rear region of (4.9) maps θ ∈ [θr, θm] linearly onto [θf, θm], which takes the rear
 /// segment's node i to the front segment's node ORDER − 1 − i: the rear normal stresses are
 /// the front ones in reverse order, so σ is computed once per node pair.
-pub(super) fn integrals(m: &StressModel) -> [f64; 3] {
-    let a = m.angles();
-    let (x, w) = quadrature::rule();
-    let node = |k: usize| {
-        (
-            f64x4::from([x[4 * k], x[4 * k + 1], x[4 * k + 2], x[4 * k + 3]]),
-            f64x4::from([w[4 * k], w[4 * k + 1], w[4 * k + 2], w[4 * k + 3]]),
-        )
-    };
+pub(super) fn integrals(m: &StressModel, nodes: &StressNodes) -> [f64; 3] {
+    let a = nodes.angles;
     let splat = f64x4::splat;
     let zero = f64x4::ZERO;
-    let (entry, sin_f, cos_f) = (splat(a.entry_rad), splat(m.sin_f), splat(m.cos_f));
+    let (entry, sin_f) = (splat(a.entry_rad), splat(m.sin_f));
     let mut acc = [zero; 3];
     // τ (4.11) and the three integrands at one vector of nodes.
     let mut add = |theta: f64x4, weight: f64x4, sin_t: f64x4, cos_t: f64x4, sigma: f64x4| {
         let j = splat(m.arc) * (entry - theta) - splat(m.chord) * (sin_f - sin_t);
-        let limit = splat(m.c) + sigma * splat(m.tan_phi);
-        let decay = (splat(-m.r_over_k) * j.abs()).max(splat(EXP_FLOOR)).exp();
+        let limit = splat(m.w.c) + sigma * splat(m.w.tan_phi);
+        let decay = (splat(-m.w.r_over_k) * j.abs()).max(splat(EXP_FLOOR)).exp();
         let grown = splat(1.0) - decay;
         let tau = limit * j.cmp_lt(zero).blend(-grown, grown);
         acc[0] += weight * (tau * cos_t - sigma * sin_t);
         acc[1] += weight * (tau * sin_t + sigma * cos_t);
         acc[2] += weight * tau;
     };
-    let segment = |lo: f64, hi: f64| (splat(0.5 * (lo + hi)), splat(0.5 * (hi - lo)));
-    let (mid, half) = segment(a.max_stress_rad, a.entry_rad);
     let mut front = [[0.0; LANES]; CHUNKS];
+    let at = segment(a.max_stress_rad, a.entry_rad);
     for (k, slot) in front.iter_mut().enumerate() {
-        let (xk, wk) = node(k);
-        let theta = mid + half * xk;
-        let (sin_t, cos_t) = theta.sin_cos();
-        let base = cos_t - cos_f;
-        let positive = base.cmp_gt(zero);
-        let power = base.max(splat(f64::MIN_POSITIVE)).pow_f64x4(splat(m.n));
-        let sigma = positive.blend(splat(m.k_rn) * power, zero);
+        let (theta, weight) = at(k);
+        let sigma = splat(m.w.k_rn) * nodes.shape[k];
         *slot = sigma.to_array();
-        add(theta, wk * half, sin_t, cos_t, sigma);
+        add(theta, weight, nodes.sin[k], nodes.cos[k], sigma);
     }
-    if a.max_stress_rad > a.exit_rad {
-        let (mid, half) = segment(a.exit_rad, a.max_stress_rad);
+    if nodes.rear {
+        let at = segment(a.exit_rad, a.max_stress_rad);
         for k in 0..CHUNKS {
-            let (xk, wk) = node(k);
-            let theta = mid + half * xk;
-            let (sin_t, cos_t) = theta.sin_cos();
+            let (theta, weight) = at(k);
             // Node 4k + l of the rear is node ORDER − 1 − 4k − l of the front.
             let f = front[CHUNKS - 1 - k];
             let sigma = f64x4::from([f[3], f[2], f[1], f[0]]);
-            add(theta, wk * half, sin_t, cos_t, sigma);
+            add(
+                theta,
+                weight,
+                nodes.sin[CHUNKS + k],
+                nodes.cos[CHUNKS + k],
+                sigma,
+            );
         }
     }
     acc.map(|v| v.reduce_add())
