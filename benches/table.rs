@@ -21,10 +21,11 @@ use wheel_reconfig::table::{build, candidates, Grid, OnDemand, Query, Table, Ter
 const GRID: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/config/table_grid.yaml");
 const TABLE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/config/lookup_table.yaml");
 
-const CASES: [(&str, TerrainKind); 3] = [
+const CASES: [(&str, TerrainKind); 4] = [
     ("slope_12.5", TerrainKind::Slope { slope_deg: 12.5 }),
     ("bump_0.2", TerrainKind::Obstacle { height_m: 0.2 }),
     ("slope_-10", TerrainKind::Slope { slope_deg: -10.0 }),
+    ("slope_35", TerrainKind::Slope { slope_deg: 35.0 }),
 ];
 
 fn median(mut t: Vec<f64>) -> f64 {
@@ -55,7 +56,8 @@ fn benches(c: &mut Criterion) {
         b.iter(|| rigid_forces_scalar(&soil, &wheel, black_box(angles), 0.05))
     });
     // The headline case (a slope between grid points), a bump at the grid's largest
-    // obstacle and a descent (outside the grid).
+    // obstacle, a descent (outside the grid) and a slope beyond the rover's reach (every
+    // candidate slides back or tips over: the widest sweep of slip the tables see).
     for (label, terrain) in CASES {
         g.bench_function(
             format!("on_demand_decision_{}_9_candidates_{label}", table.model),
