@@ -310,7 +310,7 @@ pub fn rigid_forces(soil: &Soil, wheel: &Wheel, a: ContactAngles, slip: f64) -> 
         return WheelForces::default();
     };
     let on_soil = WheelOnSoil::new(soil, wheel.radius_m, wheel.width_m);
-    rigid_forces_on(&on_soil, slip, Some(&nodes))
+    rigid_forces_on(&on_soil, slip, &nodes)
 }
 
 /// The wheel-independent nodes of [`rigid_forces`] on `soil` at angles `a` (`None` without
@@ -321,14 +321,7 @@ pub(crate) fn stress_nodes(soil: &Soil, a: ContactAngles) -> Option<StressNodes>
 
 /// [`rigid_forces`] of the wheel of `w` at `slip` on the nodes [`stress_nodes`] made for its
 /// soil and the contact angles (bit for bit the same).
-pub(crate) fn rigid_forces_on(
-    w: &WheelOnSoil,
-    slip: f64,
-    nodes: Option<&StressNodes>,
-) -> WheelForces {
-    let Some(nodes) = nodes else {
-        return WheelForces::default();
-    };
+pub(crate) fn rigid_forces_on(w: &WheelOnSoil, slip: f64, nodes: &StressNodes) -> WheelForces {
     let (sin_f, cos_f) = nodes.entry_sin_cos();
     let m = StressModel::on(w, nodes.angles(), sin_f, cos_f, slip);
     let [fx, fz, t] = super::rigid_quadrature::integrals(&m, nodes);

@@ -384,8 +384,13 @@ impl ContactTable {
         let tile = self.tiles[(i / TILE) * self.tiles_per_row + j / TILE]
             .get_or_init(|| Tile(self.allocated()));
         *tile.0[(i % TILE) * TILE + j % TILE].get_or_init(|| {
-            let nodes = self.stress.at(&self.soil, i, j);
-            let f = rigid_forces_on(&self.on_soil, Self::slip_at(j), nodes);
+            // (No stress nodes: no contact there, no force.)
+            let f = self
+                .stress
+                .at(&self.soil, i, j)
+                .map_or_else(WheelForces::default, |nodes| {
+                    rigid_forces_on(&self.on_soil, Self::slip_at(j), nodes)
+                });
             [f.drawbar_pull_n, f.vertical_n, f.torque_nm]
         })
     }
