@@ -663,26 +663,32 @@ impl Dynamics {
     /// One linearly implicit step of length `dt` at duties `duty` (percent). Returns the
     /// contacts evaluated at the start of the step. `cache` keeps each wheel's slip
     /// derivative between steps (it only shapes the implicit matrix, not the forces) and the
-    /// contact tables in use. Also returns the kinematics of the new state.
-    pub fn step(
+    /// contact tables in use. Also returns the kinematics of the new state, kept in `cache`
+    /// for the next step (inlined into its callers, so neither is copied per step).
+    #[inline(always)]
+    pub fn step<'c>(
         &self,
         terrain: &Terrain,
         wheel: &Wheel,
         duty: [f64; 3],
         s: &mut DynState,
         dt: f64,
-        cache: &mut ContactCache,
-    ) -> Result<([WheelContact; 3], Kinematics)> {
-        let k = match &cache.kinematics {
-            Some((at, k)) if at == s => *k,
-            _ => self.kinematics(s),
-        };
+        cache: &'c mut ContactCache,
+    ) -> Result<([WheelContact; 3], &'c Kinematics)> {
         let ContactCache {
             jacobians,
             tables,
             kinematics,
             ground,
         } = cache;
+        let fresh;
+        let k: &Kinematics = match kinematics {
+            Some((at, k)) if at == s => k,
+            _ => {
+                fresh = self.kinematics(s);
+                &fresh
+            }
+        };
         tables.begin_step(wheel, self.shape_path.as_ref());
         let mut contacts = [WheelContact::NONE; 3];
         let mut jacs = [ContactJac::default(); 3];
@@ -705,11 +711,11 @@ impl Dynamics {
         // Pass 1: every motor on its (linear) torque–speed line; pass 2 holds the motors
         // whose implicit torque left ±τs at the limit.
         let mut clamp = [0.0; 3];
-        let mut du = self.solve_step(&k, s, &contacts, &jacs, duty, clamp, dt)?;
+        let mut du = self.solve_step(k, s, &contacts, &jacs, duty, clamp, dt)?;
         let ts = self.motor.stall_torque_nm;
         let mut again = false;
         for i in 0..3 {
-            let w_rel = self.motor_speed(&k, s, i);
+            let w_rel = self.motor_speed(k, s, i);
             let (tau, km) = motor_line(&self.motor, duty[i], w_rel);
             let dw = du[4 + i] + du[2] + if WHEEL_BODY[i] == BOGIE { du[3] } else { 0.0 };
             let tau_new = tau - km * dw;
@@ -747,7 +753,7 @@ impl Dynamics {
             }
         }
         if again {
-            du = self.solve_step(&k, s, &contacts, &jacs, duty, clamp, dt)?;
+            du = self.solve_step(k, s, &contacts, &jacs, duty, clamp, dt)?;
         }
         for j in 0..4 {
             s.qd[j] += du[j];
@@ -758,7 +764,7 @@ impl Dynamics {
         }
         // Rest shear: j grows with the slip velocity w = rω − v_t and relaxes as fresh soil
         // enters the patch (rate |v_t|/patch length), implicitly.
-        let k1 = self.kinematics(s);
+        let (at, k1) = kinematics.insert((*s, self.kinematics(s)));
         for i in 0..3 {
             if !contacts[i].in_contact {
                 s.shear_m[i] = 0.0;
@@ -769,7 +775,8 @@ impl Dynamics {
             let relax = dt * v_t.abs() / jacs[i].patch_m.max(1e-6);
             s.shear_m[i] = (s.shear_m[i] + dt * w) / (1.0 + relax);
         }
-        *kinematics = Some((*s, k1));
+        // (The shear is not part of the kinematics; the state they belong to is.)
+        *at = *s;
         Ok((contacts, k1))
     }
 

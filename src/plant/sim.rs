@@ -482,20 +482,21 @@ impl Plant {
     /// Advances one step; a diverging step is an error naming the time and cause.
     pub fn step(&mut self) -> Result<&PlantState> {
         let wheel = self.wheel();
-        let (contacts, k) = self
-            .dynamics
-            .step(
-                &self.terrain,
-                &wheel,
-                self.duty,
-                &mut self.state,
-                self.dt,
-                &mut self.jacobians,
-            )
-            .map_err(|e| self.diverged(&e.to_string()))?;
+        let stepped = self.dynamics.step(
+            &self.terrain,
+            &wheel,
+            self.duty,
+            &mut self.state,
+            self.dt,
+            &mut self.jacobians,
+        );
+        let (contacts, k) = match stepped {
+            Ok(v) => v,
+            Err(e) => return Err(self.diverged(&e.to_string())),
+        };
         self.actuator.step(self.dt);
         // The outputs are written in place (no copy of the state per step).
-        let wheel = self.wheel();
+        let wheel = self.shape.wheel_at(self.actuator.radius_m());
         let actuator = self.actuator.status();
         observe_into(
             &mut self.out,
@@ -508,7 +509,7 @@ impl Plant {
                 actuator,
             },
             &contacts,
-            &k,
+            k,
         );
         self.steps += 1;
         self.time = self.steps as f64 * self.dt;
