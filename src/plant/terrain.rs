@@ -462,11 +462,11 @@ impl Terrain {
             lo = pts.partition_point(|p| p.x < x_lo).saturating_sub(1);
         }
         *from = lo;
-        // hi: one past the first vertex right of x + reach.
-        let mut hi = lo;
-        while hi < n && pts[hi].x <= x_hi {
-            hi += 1;
-        }
+        // hi: one past the first vertex right of x + reach (x increases strictly).
+        let hi = lo
+            + pts
+                .get(lo..)
+                .map_or(0, |p| p.partition_point(|p| p.x <= x_hi));
         let hi = (hi + 1).min(n);
         let flat = |x: f64| {
             let p = Vector2::new(x, self.height(x));
@@ -476,22 +476,28 @@ impl Terrain {
                 normal: Vector2::new(0.0, 1.0),
             }
         };
-        // The nearest segment by squared distance; only the winner pays for the root and
-        // its normal.
-        let mut nearest: Option<(f64, Vector2<f64>, Vector2<f64>, bool)> = None;
+        // The nearest segment by squared distance (the first of equals); only the winner
+        // is measured again for its point, and pays for the root and its normal.
+        let mut best = (f64::INFINITY, usize::MAX);
         if let (Some(window), Some(inv)) = (self.pts.get(lo..hi), self.inv_len2.get(lo..)) {
-            for (w, inv_len2) in window.windows(2).zip(inv) {
-                let (a, b) = (w[0], w[1]);
-                let ab = b - a;
-                let u = (centre - a).dot(&ab) * inv_len2;
-                let t = u.clamp(0.0, 1.0);
-                let p = a + ab * t;
-                let d2 = (centre - p).norm_squared();
-                if d2 < nearest.map_or(f64::INFINITY, |(best, _, _, _)| best) {
-                    nearest = Some((d2, p, ab, u > 0.0 && u < 1.0));
+            for (k, (w, inv_len2)) in window.windows(2).zip(inv).enumerate() {
+                let d2 = (centre - Self::foot(w[0], w[1], *inv_len2, centre).0).norm_squared();
+                if d2 < best.0 {
+                    best = (d2, lo + k);
                 }
             }
         }
+        let nearest = match (
+            pts.get(best.1),
+            pts.get(best.1 + 1),
+            self.inv_len2.get(best.1),
+        ) {
+            (Some(&a), Some(&b), Some(&inv_len2)) => {
+                let (p, u) = Self::foot(a, b, inv_len2, centre);
+                Some((best.0, p, b - a, u > 0.0 && u < 1.0))
+            }
+            _ => None,
+        };
         // (The flat fallback, a search of its own, only when no segment answered.)
         match nearest {
             Some((d2, p, ab, interior)) if d2.is_finite() => {
@@ -514,6 +520,20 @@ impl Terrain {
             }
             _ => flat(centre.x),
         }
+    }
+
+    /// The point of segment [a, b] (1 / |b − a|² = `inv_len2`) nearest `centre`, and the
+    /// projection's parameter u along it (inside the segment for 0 < u < 1).
+    #[inline(always)]
+    fn foot(
+        a: Vector2<f64>,
+        b: Vector2<f64>,
+        inv_len2: f64,
+        centre: Vector2<f64>,
+    ) -> (Vector2<f64>, f64) {
+        let ab = b - a;
+        let u = (centre - a).dot(&ab) * inv_len2;
+        (a + ab * u.clamp(0.0, 1.0), u)
     }
 }
 
