@@ -487,12 +487,10 @@ impl Terrain {
                 }
             }
         }
-        let nearest = match (
-            pts.get(best.1),
-            pts.get(best.1 + 1),
-            self.inv_len2.get(best.1),
-        ) {
-            (Some(&a), Some(&b), Some(&inv_len2)) => {
+        // (No segment answered: k = usize::MAX, and neither look-up below finds one.)
+        let k = best.1;
+        let nearest = match (pts.get(k..k.saturating_add(2)), self.inv_len2.get(k)) {
+            (Some(&[a, b]), Some(&inv_len2)) => {
                 let (p, u) = Self::foot(a, b, inv_len2, centre);
                 Some((best.0, p, b - a, u > 0.0 && u < 1.0))
             }
