@@ -495,7 +495,9 @@ impl Plant {
             Err(e) => return Err(self.diverged(&e.to_string())),
         };
         self.actuator.step(self.dt);
-        // The outputs are written in place (no copy of the state per step).
+        // The outputs are written in place (no copy of the state per step). (`k` borrows the
+        // contact cache, so the wheel after the actuator's step is read field by field, as
+        // [`Plant::wheel`] reads it.)
         let wheel = self.shape.wheel_at(self.actuator.radius_m());
         let actuator = self.actuator.status();
         observe_into(
