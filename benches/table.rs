@@ -8,7 +8,9 @@
 //! unit of work the targets were stated in (`rigid_forces_scalar`, the quadrature one node at
 //! a time; the contact tables fill with the vectorised `rigid_forces`): "warm" is a
 //! decision on a soil whose contact tables earlier decisions filled, "cold" one on a soil
-//! never seen (its tables fill during the decision).
+//! never seen (its tables fill during the decision). Before anything else the bench makes
+//! the tables' memory ready as the node does at start and times the process's first cold
+//! decision, so every figure after it is the node's.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::path::Path;
@@ -50,6 +52,34 @@ fn benches(c: &mut Criterion) {
     let soil = Soil::builtin("dry_sand").expect("soil");
     let wheel = Wheel::new(0.15, 0.2).expect("wheel");
     let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
+    let baseline = || {
+        let n = 20_000;
+        let s = Instant::now();
+        for _ in 0..n {
+            black_box(rigid_forces_scalar(&soil, &wheel, black_box(angles), 0.05));
+        }
+        s.elapsed().as_secs_f64() / n as f64
+    };
+
+    // As the node starts: the contact tables' memory made ready, then the first decision of
+    // the process on a soil never seen (the 35° slope: the most table memory).
+    let s = Instant::now();
+    let reserved = OnDemand::reserve_memory(sim.as_ref());
+    let reserve_s = s.elapsed().as_secs_f64();
+    let first_base = baseline();
+    let mut first_soil = soil.clone();
+    first_soil.kphi *= 1.0 + 1e-6;
+    let s = Instant::now();
+    OnDemand::decide(
+        sim.as_ref(),
+        &grid,
+        &cands,
+        &first_soil,
+        CASES[3].1,
+        &|| false,
+    )
+    .expect("decide");
+    let first_s = s.elapsed().as_secs_f64();
     let mut g = c.benchmark_group("slow");
     g.sample_size(10).measurement_time(Duration::from_secs(5));
     g.bench_function("baseline_one_rigid_force_evaluation", |b| {
@@ -71,15 +101,17 @@ fn benches(c: &mut Criterion) {
     g.finish();
 
     // Same-run summary: each repetition times the baseline right before the decision.
-    let baseline = || {
-        let n = 20_000;
-        let s = Instant::now();
-        for _ in 0..n {
-            black_box(rigid_forces_scalar(&soil, &wheel, black_box(angles), 0.05));
-        }
-        s.elapsed().as_secs_f64() / n as f64
-    };
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!(
+        "\nfirst decision of the process, cold, slope_35, after making {:.0} MB of table memory \
+         ready in {:.1} ms (as the node does at start): {:.1} ms ({:.0} evaluations); baseline \
+         {:.3} µs",
+        reserved as f64 / f64::from(1 << 20),
+        reserve_s * 1e3,
+        first_s * 1e3,
+        first_s / first_base,
+        first_base * 1e6
+    );
     println!("\non-demand decisions, 9 candidates, {cores} cores, dry_sand:");
     let mut fresh = 0u32;
     for (label, terrain) in CASES {

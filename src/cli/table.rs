@@ -554,6 +554,8 @@ fn run_lookup(a: &LookupArgs) -> anyhow::Result<()> {
             let terrain =
                 OnDemandKey::new(&soil, t.on_demand_terrain(a.slope, a.obstacle)).terrain();
             let sim = t.simulator()?;
+            // As the node does at start: the decision's tables fill reserved memory.
+            OnDemand::reserve_memory(sim.as_ref());
             let started = std::time::Instant::now();
             let cell = OnDemand::decide(
                 sim.as_ref(),

@@ -23,6 +23,10 @@ use super::contact::{
 };
 use super::rigid_quadrature::StressNodes;
 use super::soil::Soil;
+use super::table_memory::{
+    block_bytes, index_bytes, CellBlock, Index, NodeBlock, StressBlock, TableMemory, CELL_TILE,
+    STRESS_N, STRESS_TILE, TILE,
+};
 
 /// Which rigid-wheel contact model the plant evaluates.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -71,9 +75,6 @@ pub const ENTRY_STEP_RAD: f64 = 0.005;
 /// Slip spacing of the grid.
 pub const SLIP_STEP: f64 = 0.01;
 
-/// Nodes along each side of a tile: storage is allocated a tile at a time, when first touched.
-const TILE: usize = 8;
-
 /// Memory the shared cache keeps its tables in, bytes (least recently used dropped first
 /// beyond it). A table holds only the tiles its runs touched: about 145 KB empty, 0.2 MB
 /// after a run on flat ground or a slope, about 0.85 MB after one over a 0.2 m bump. 48 MB
@@ -84,37 +85,15 @@ const CACHE_BUDGET_BYTES: usize = 48 << 20;
 /// Most tables the shared cache keeps, however small.
 const CACHE_MAX_TABLES: usize = 256;
 
-/// One tile of grid nodes, each computed on first use.
-struct Tile(Box<[OnceLock<[f64; 3]>; TILE * TILE]>);
+/// The memory the process's tables live in: blocks a table hands back when it goes are kept
+/// for the next one, within twice the cache's budget (the cache checks its budget when it
+/// takes a table, and a decision's nine tables grow by up to 31 MB after that); at that
+/// bound, tables nobody uses are dropped for their memory.
+static PROCESS_MEMORY: TableMemory =
+    TableMemory::new(2 * CACHE_BUDGET_BYTES, Some(ContactTable::drop_one_idle));
 
-/// The 4 × 4 nodes around each cell of a tile (Fx, Fz, T), gathered on the cell's first use
-/// so that a look-up reads one contiguous block.
-struct CellTile(Box<[OnceLock<[[f64; 3]; 16]>; CELL_TILE * CELL_TILE]>);
-
-/// Cells along each side of a tile of gathered stencils (≈ 6 KB each).
-const CELL_TILE: usize = 4;
-
-/// A tile of `N` empty cells, made in place on the heap (not on the stack and moved).
-fn empty_cells<T, const N: usize>() -> Box<[OnceLock<T>; N]> {
-    let cells: Box<[OnceLock<T>]> = (0..N).map(|_| OnceLock::new()).collect();
-    // (The length is N by construction; the fallback is never taken.)
-    cells
-        .try_into()
-        .unwrap_or_else(|_| Box::new(std::array::from_fn(|_| OnceLock::new())))
-}
-
-/// Heap bytes of such a tile.
-fn heap_bytes<T, const N: usize>() -> usize {
-    std::mem::size_of::<[OnceLock<T>; N]>()
-}
-
-/// Nodes along each side of a tile of a soil's shared stress nodes (≈ 8 KB each).
-const STRESS_TILE: usize = 4;
-/// Nodes in such a tile.
-const STRESS_N: usize = STRESS_TILE * STRESS_TILE;
-
-/// One tile of a soil's stress nodes, each made on first use (`None`: no contact there).
-struct StressTile(Box<[OnceLock<Option<StressNodes>>; STRESS_N]>);
+/// The shared tables, least recently used first.
+static CACHE: Mutex<Vec<Arc<ContactTable>>> = Mutex::new(Vec::new());
 
 /// The wheel-independent stress nodes ([`StressNodes`]: the sines, cosines and the
 /// bracket's power of (4.9), the costlier part of a quadrature) of one soil at the grid's
@@ -124,14 +103,20 @@ struct StressTile(Box<[OnceLock<Option<StressNodes>>; STRESS_N]>);
 struct SoilStress {
     soil: [u64; 9],
     tiles_per_row: usize,
-    tiles: Box<[OnceLock<StressTile>]>,
+    tiles: Index<StressBlock>,
+    memory: &'static TableMemory,
     /// Heap bytes held (index array and the tiles allocated so far).
     bytes: AtomicUsize,
 }
 
 impl SoilStress {
     /// The stress nodes of `soil`: the ones a live table of that soil already holds, or new.
-    fn shared(soil: &Soil, n_entry: usize, n_slip: usize) -> Arc<SoilStress> {
+    fn shared(
+        soil: &Soil,
+        n_entry: usize,
+        n_slip: usize,
+        memory: &'static TableMemory,
+    ) -> Arc<SoilStress> {
         static LIVE: OnceLock<Mutex<Vec<Weak<SoilStress>>>> = OnceLock::new();
         let key = soil.contact_bits();
         let live = LIVE.get_or_init(|| Mutex::new(Vec::new()));
@@ -150,8 +135,9 @@ impl SoilStress {
         let stress = Arc::new(SoilStress {
             soil: key,
             tiles_per_row,
-            tiles: (0..n_tiles).map(|_| OnceLock::new()).collect(),
-            bytes: AtomicUsize::new(n_tiles * std::mem::size_of::<OnceLock<StressTile>>()),
+            tiles: memory.stress_index(n_tiles),
+            memory,
+            bytes: AtomicUsize::new(index_bytes::<StressBlock>(n_tiles)),
         });
         list.push(Arc::downgrade(&stress));
         stress
@@ -162,12 +148,12 @@ impl SoilStress {
         let tile = self.tiles[(i / STRESS_TILE) * self.tiles_per_row + j / STRESS_TILE]
             .get_or_init(|| {
                 self.bytes.fetch_add(
-                    heap_bytes::<Option<StressNodes>, STRESS_N>(),
+                    block_bytes::<Option<StressNodes>, STRESS_N>(),
                     Ordering::Relaxed,
                 );
-                StressTile(empty_cells())
+                self.memory.stress_block()
             });
-        tile.0[(i % STRESS_TILE) * STRESS_TILE + j % STRESS_TILE]
+        tile[(i % STRESS_TILE) * STRESS_TILE + j % STRESS_TILE]
             .get_or_init(|| {
                 let (t, s) = (ContactTable::entry_at(i), ContactTable::slip_at(j));
                 stress_nodes(soil, ContactAngles::from_entry(soil, t, s))
@@ -177,6 +163,12 @@ impl SoilStress {
 
     fn bytes(&self) -> usize {
         self.bytes.load(Ordering::Relaxed)
+    }
+}
+
+impl Drop for SoilStress {
+    fn drop(&mut self) {
+        self.memory.give_stress(std::mem::take(&mut self.tiles));
     }
 }
 
@@ -215,8 +207,8 @@ pub struct ContactTable {
     n_slip: usize,
     /// Tiles per row of the grid (along slip).
     tiles_per_row: usize,
-    tiles: Box<[OnceLock<Tile>]>,
-    cells: Box<[OnceLock<CellTile>]>,
+    tiles: Index<NodeBlock>,
+    cells: Index<CellBlock>,
     cell_tiles_per_row: usize,
     /// Heap bytes held (index arrays and the tiles allocated so far), not counting `stress`.
     bytes: AtomicUsize,
@@ -224,6 +216,18 @@ pub struct ContactTable {
     stress: Arc<SoilStress>,
     /// The stress model's constants of this wheel on this soil.
     on_soil: WheelOnSoil,
+    /// Where its tiles come from and go back to.
+    memory: &'static TableMemory,
+}
+
+impl Drop for ContactTable {
+    fn drop(&mut self) {
+        let (tiles, cells) = (
+            std::mem::take(&mut self.tiles),
+            std::mem::take(&mut self.cells),
+        );
+        self.memory.give_table(tiles, cells);
+    }
 }
 
 impl std::fmt::Debug for ContactTable {
@@ -268,13 +272,33 @@ fn locate(x: f64, lo: f64, h: f64, n: usize) -> (usize, f64) {
 impl ContactTable {
     /// An empty table (nodes are computed on first use).
     pub fn new(soil: &Soil, wheel: &Wheel) -> ContactTable {
-        let n_entry = (MAX_ENTRY_RAD / ENTRY_STEP_RAD).ceil() as usize + 1;
-        let n_slip = (2.0 * SLIP_LIMIT / SLIP_STEP).round() as usize + 1;
+        Self::in_memory(soil, wheel, &PROCESS_MEMORY)
+    }
+
+    /// Grid nodes along θf and along s.
+    fn grid_size() -> (usize, usize) {
+        (
+            (MAX_ENTRY_RAD / ENTRY_STEP_RAD).ceil() as usize + 1,
+            (2.0 * SLIP_LIMIT / SLIP_STEP).round() as usize + 1,
+        )
+    }
+
+    /// Lengths of a table's node-tile and cell-tile indexes and of a soil's stress-tile one.
+    fn index_lens() -> [usize; 3] {
+        let (n_entry, n_slip) = Self::grid_size();
+        [
+            n_entry.div_ceil(TILE) * n_slip.div_ceil(TILE),
+            n_entry.div_ceil(CELL_TILE) * n_slip.div_ceil(CELL_TILE),
+            n_entry.div_ceil(STRESS_TILE) * n_slip.div_ceil(STRESS_TILE),
+        ]
+    }
+
+    /// An empty table whose tiles come from (and go back to) `memory`.
+    fn in_memory(soil: &Soil, wheel: &Wheel, memory: &'static TableMemory) -> ContactTable {
+        let (n_entry, n_slip) = Self::grid_size();
         let tiles_per_row = n_slip.div_ceil(TILE);
-        let n_tiles = n_entry.div_ceil(TILE) * tiles_per_row;
-        let n_cells = n_entry.div_ceil(CELL_TILE) * n_slip.div_ceil(CELL_TILE);
-        let bytes = n_tiles * std::mem::size_of::<OnceLock<Tile>>()
-            + n_cells * std::mem::size_of::<OnceLock<CellTile>>();
+        let [n_tiles, n_cells, _] = Self::index_lens();
+        let bytes = index_bytes::<NodeBlock>(n_tiles) + index_bytes::<CellBlock>(n_cells);
         ContactTable {
             key: TableKey::new(soil, wheel),
             soil: soil.clone(),
@@ -282,30 +306,50 @@ impl ContactTable {
             n_entry,
             n_slip,
             tiles_per_row,
-            tiles: (0..n_tiles).map(|_| OnceLock::new()).collect(),
-            cells: (0..n_cells).map(|_| OnceLock::new()).collect(),
+            tiles: memory.node_index(n_tiles),
+            cells: memory.cell_index(n_cells),
             cell_tiles_per_row: n_slip.div_ceil(CELL_TILE),
             bytes: AtomicUsize::new(bytes),
-            stress: SoilStress::shared(soil, n_entry, n_slip),
+            stress: SoilStress::shared(soil, n_entry, n_slip, memory),
             on_soil: WheelOnSoil::new(soil, wheel.radius_m, wheel.width_m),
+            memory,
         }
+    }
+
+    /// Makes `bytes` of table memory ahead of use (at most the cache's budget, 48 MB): the
+    /// tiles the nine tables of a cold on-demand decision fill, touched once now so that the
+    /// decision takes no page faults for them. Tables that go hand their tiles back for the
+    /// next ones either way. Returns the bytes kept ready.
+    pub fn reserve_memory(bytes: usize) -> usize {
+        PROCESS_MEMORY.reserve(bytes, Self::index_lens())
+    }
+
+    /// The cache's budget, bytes: what [`ContactTable::reserve_memory`] can keep at most.
+    pub const MEMORY_BUDGET_BYTES: usize = CACHE_BUDGET_BYTES;
+
+    /// The process's table memory: bytes in use, bytes free and kept ready, and the blocks
+    /// served from the free ones and made new so far.
+    pub fn memory_use() -> (usize, usize, (usize, usize)) {
+        (
+            PROCESS_MEMORY.live_bytes(),
+            PROCESS_MEMORY.pooled_bytes(),
+            PROCESS_MEMORY.counts(),
+        )
     }
 
     /// The shared table of `soil` and `wheel` (made on first request, kept in a bounded cache).
     pub fn shared(soil: &Soil, wheel: &Wheel) -> Arc<ContactTable> {
-        static CACHE: OnceLock<Mutex<Vec<Arc<ContactTable>>>> = OnceLock::new();
         let key = TableKey::new(soil, wheel);
-        let cache = CACHE.get_or_init(|| Mutex::new(Vec::new()));
-        // A poisoned lock only means another thread panicked while holding it; the list of
-        // tables itself is always consistent.
-        let mut list = cache.lock().unwrap_or_else(|p| p.into_inner());
-        // Least recently used last out: a hit moves to the back.
-        if let Some(at) = list.iter().position(|t| t.key == key) {
-            let t = list.remove(at);
-            list.push(Arc::clone(&t));
+        if let Some(t) = Self::cached(&mut Self::cache(), key) {
             return t;
         }
+        // Made outside the lock: its memory may come from tables the cache drops for it.
         let table = Arc::new(ContactTable::new(soil, wheel));
+        let mut list = Self::cache();
+        // (Another thread may have made it meanwhile: theirs is the one shared.)
+        if let Some(t) = Self::cached(&mut list, key) {
+            return t;
+        }
         list.push(Arc::clone(&table));
         // Tables grow as they fill: the budget is checked against their size now, with each
         // soil's shared stress nodes counted once.
@@ -315,6 +359,35 @@ impl ContactTable {
             list.remove(0);
         }
         table
+    }
+
+    /// The table of `key` in `list`, moved to the back (least recently used last out).
+    fn cached(list: &mut Vec<Arc<ContactTable>>, key: TableKey) -> Option<Arc<ContactTable>> {
+        let at = list.iter().position(|t| t.key == key)?;
+        let t = list.remove(at);
+        list.push(Arc::clone(&t));
+        Some(t)
+    }
+
+    fn cache() -> std::sync::MutexGuard<'static, Vec<Arc<ContactTable>>> {
+        // A poisoned lock only means another thread panicked while holding it; the list of
+        // tables itself is always consistent.
+        CACHE.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// Drops the least recently used shared table that no plant holds, so that its memory
+    /// serves the tables being filled (the process's tables at their budget); false when
+    /// every table is in use.
+    fn drop_one_idle() -> bool {
+        let mut list = Self::cache();
+        let Some(at) = list.iter().position(|t| Arc::strong_count(t) == 1) else {
+            return false;
+        };
+        let table = list.remove(at);
+        // (Its memory goes back outside the lock.)
+        drop(list);
+        drop(table);
+        true
     }
 
     /// Heap bytes this table holds now (it grows as nodes are computed), not counting the
@@ -344,13 +417,6 @@ impl ContactTable {
         own + shared
     }
 
-    /// A tile of `N` empty cells, counted in this table's bytes.
-    fn allocated<T, const N: usize>(&self) -> Box<[OnceLock<T>; N]> {
-        self.bytes
-            .fetch_add(heap_bytes::<T, N>(), Ordering::Relaxed);
-        empty_cells()
-    }
-
     pub fn key(&self) -> TableKey {
         self.key
     }
@@ -364,7 +430,7 @@ impl ContactTable {
         self.tiles
             .iter()
             .filter_map(|t| t.get())
-            .map(|t| t.0.iter().filter(|n| n.get().is_some()).count())
+            .map(|t| t.iter().filter(|n| n.get().is_some()).count())
             .sum()
     }
 
@@ -381,9 +447,14 @@ impl ContactTable {
     /// The quadrature at node (i, j), on the soil's shared stress nodes: exactly what
     /// [`rigid_forces`](super::contact::rigid_forces) gives there.
     fn node(&self, i: usize, j: usize) -> [f64; 3] {
-        let tile = self.tiles[(i / TILE) * self.tiles_per_row + j / TILE]
-            .get_or_init(|| Tile(self.allocated()));
-        *tile.0[(i % TILE) * TILE + j % TILE].get_or_init(|| {
+        let tile = self.tiles[(i / TILE) * self.tiles_per_row + j / TILE].get_or_init(|| {
+            self.bytes.fetch_add(
+                block_bytes::<[f64; 3], { TILE * TILE }>(),
+                Ordering::Relaxed,
+            );
+            self.memory.node_block()
+        });
+        *tile[(i % TILE) * TILE + j % TILE].get_or_init(|| {
             // (No stress nodes: no contact there, no force.)
             let f = self
                 .stress
@@ -426,8 +497,14 @@ impl ContactTable {
     /// The 16 nodes (i − 1 … i + 2) × (j − 1 … j + 2) around cell (i, j), row by row.
     fn stencil(&self, i: usize, j: usize) -> &[[f64; 3]; 16] {
         let tile = self.cells[(i / CELL_TILE) * self.cell_tiles_per_row + j / CELL_TILE]
-            .get_or_init(|| CellTile(self.allocated()));
-        tile.0[(i % CELL_TILE) * CELL_TILE + j % CELL_TILE].get_or_init(|| {
+            .get_or_init(|| {
+                self.bytes.fetch_add(
+                    block_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>(),
+                    Ordering::Relaxed,
+                );
+                self.memory.cell_block()
+            });
+        tile[(i % CELL_TILE) * CELL_TILE + j % CELL_TILE].get_or_init(|| {
             std::array::from_fn(|k| {
                 self.node_ext(
                     i as isize - 1 + (k / 4) as isize,
@@ -647,8 +724,8 @@ mod tests {
         assert_eq!(
             table.bytes(),
             empty
-                + tiles * heap_bytes::<[f64; 3], { TILE * TILE }>()
-                + heap_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>()
+                + tiles * block_bytes::<[f64; 3], { TILE * TILE }>()
+                + block_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>()
         );
     }
 
@@ -696,5 +773,106 @@ mod tests {
             ContactModel::Tabulated
         );
         assert!("quadrature".parse::<ContactModel>().is_err());
+    }
+
+    /// Grid nodes and look-ups the memory tests fill: a sweep of slip at a few entry angles
+    /// (cells, node tiles and stress tiles across several tiles) and the grid's corners.
+    fn fill(table: &ContactTable) -> Vec<[u64; 3]> {
+        let mut out = Vec::new();
+        for i in [0, 1, 40, 41, 80, 150, 279, 280] {
+            for j in (0..=400).step_by(7) {
+                out.push(table.node(i, j).map(f64::to_bits));
+            }
+        }
+        out.extend(sweep(table));
+        out
+    }
+
+    /// Look-ups along a run whose slip sweeps the grid (as a rover sliding back does).
+    fn sweep(table: &ContactTable) -> Vec<[u64; 3]> {
+        let mut out = Vec::new();
+        for k in 0..400 {
+            let (t, s) = (0.05 + 0.002 * k as f64, -1.9 + 0.0095 * k as f64);
+            let f = table.forces(t, s);
+            out.push([f.forces.drawbar_pull_n, f.forces.vertical_n, f.d_ds[2]].map(f64::to_bits));
+        }
+        out
+    }
+
+    /// A table made on the memory another soil's table handed back (its node tiles, its
+    /// stencils and that soil's stress nodes) is exactly the table made on new memory, and
+    /// its nodes exactly its own quadrature: no value of the table before survives.
+    #[test]
+    fn a_table_on_memory_another_table_handed_back_is_its_own_bit_for_bit() {
+        static FRESH: TableMemory = TableMemory::new(64 << 20, None);
+        static REUSED: TableMemory = TableMemory::new(64 << 20, None);
+        // (Soils no other test makes tables of; n differs, so every stress node does.)
+        let mut first = Soil::builtin("dry_sand").unwrap();
+        first.kphi *= 1.0 + 5e-9;
+        let mut second = Soil::builtin("sandy_loam").unwrap();
+        second.kphi *= 1.0 + 5e-9;
+        let wheel = Wheel::new(0.15, 0.2).unwrap();
+        let want = fill(&ContactTable::in_memory(&second, &wheel, &FRESH));
+        assert_eq!(FRESH.counts().0, 0, "the reference was made on new memory");
+
+        let a = ContactTable::in_memory(&first, &wheel, &REUSED);
+        fill(&a);
+        let held = [
+            a.tiles.iter().filter(|t| t.get().is_some()).count(),
+            a.cells.iter().filter(|t| t.get().is_some()).count(),
+            a.stress.tiles.iter().filter(|t| t.get().is_some()).count(),
+        ];
+        drop(a);
+        assert_eq!(REUSED.free_blocks(), held, "the table's tiles came back");
+        let made = REUSED.counts().1;
+
+        let b = ContactTable::in_memory(&second, &wheel, &REUSED);
+        assert_eq!(fill(&b), want);
+        assert_eq!(
+            REUSED.counts().1,
+            made,
+            "the second table took only memory handed back"
+        );
+        assert_eq!(
+            REUSED.free_blocks(),
+            [0; 3],
+            "and all of it (the same cells)"
+        );
+        for (i, j) in [(40, 220), (80, 150), (1, 399), (280, 0)] {
+            let (t, s) = (ContactTable::entry_at(i), ContactTable::slip_at(j));
+            let e = rigid_forces(&second, &wheel, ContactAngles::from_entry(&second, t, s), s);
+            let quad = [e.drawbar_pull_n, e.vertical_n, e.torque_nm].map(f64::to_bits);
+            assert_eq!(b.node(i, j).map(f64::to_bits), quad, "node ({i}, {j})");
+        }
+    }
+
+    /// A reservation makes the tiles of a decision's tables ahead: tables filling on it make
+    /// no memory of their own; what tables hand back is kept only within the budget.
+    #[test]
+    fn reserved_memory_serves_the_tables_and_the_pools_stay_in_budget() {
+        static RESERVED: TableMemory = TableMemory::new(16 << 20, None);
+        let kept = RESERVED.reserve(1 << 30, ContactTable::index_lens());
+        assert!(kept <= 16 << 20 && kept > 15 << 20, "{kept}");
+        let mut soil = Soil::builtin("clayey_soil").unwrap();
+        soil.kphi *= 1.0 + 5e-9;
+        let made = RESERVED.counts().1;
+        let tables: Vec<ContactTable> = [0.13, 0.14, 0.15]
+            .map(|r| ContactTable::in_memory(&soil, &Wheel::new(r, 0.2).unwrap(), &RESERVED))
+            .into_iter()
+            .collect();
+        for t in &tables {
+            sweep(t);
+        }
+        assert_eq!(RESERVED.counts().1, made, "filled on reserved memory only");
+        drop(tables);
+        assert!(RESERVED.pooled_bytes() <= 16 << 20);
+
+        static SMALL: TableMemory = TableMemory::new(1 << 20, None);
+        let big = ContactTable::in_memory(&soil, &Wheel::new(0.16, 0.2).unwrap(), &SMALL);
+        fill(&big);
+        assert!(big.bytes() + big.stress_bytes() > 2 << 20);
+        drop(big);
+        assert!(SMALL.pooled_bytes() <= 1 << 20);
+        assert!(SMALL.pooled_bytes() > 0);
     }
 }

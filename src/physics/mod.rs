@@ -8,6 +8,7 @@ pub mod motor;
 pub mod quadrature;
 mod rigid_quadrature;
 pub mod soil;
+mod table_memory;
 
 pub use contact::{ContactAngles, Equilibrium, Wheel, WheelForces};
 pub use contact_table::{ContactModel, ContactTable};

@@ -166,6 +166,18 @@ async fn serve(cfg: NodeConfig, table: Arc<Table>) -> anyhow::Result<()> {
 
     let mut ctl = Controller::new(cfg.controller.clone(), Arc::clone(&table), clock.now_ns())?;
     let simulator = simulator_for(&table);
+    if let (true, Some(sim)) = (cfg.controller.on_demand, &simulator) {
+        let started = Instant::now();
+        let kept = OnDemand::reserve_memory(sim.as_ref());
+        if kept > 0 {
+            tracing::info!(
+                "{fqn}: {:.0} MB of contact-table memory made ready for on-demand decisions in \
+                 {:.0} ms",
+                kept as f64 / (1 << 20) as f64,
+                started.elapsed().as_secs_f64() * 1e3
+            );
+        }
+    }
     if cfg.controller.motor != table.rover.motor {
         tracing::warn!(
             "{fqn}: the motor.* parameters differ from the motor of the table's rover; the \

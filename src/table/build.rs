@@ -42,6 +42,11 @@ pub trait CandidateSimulator: Sync {
     fn for_on_demand(&self) -> Option<Box<dyn CandidateSimulator>> {
         None
     }
+    /// Bytes of contact-table memory its on-demand decisions can fill (what
+    /// [`super::OnDemand::reserve_memory`] makes ahead); zero when they use no tables.
+    fn on_demand_table_bytes(&self) -> usize {
+        0
+    }
 }
 
 /// The candidates of a grid on the simulator's coupling curve.

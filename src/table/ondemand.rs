@@ -115,6 +115,16 @@ impl OnDemand {
         Cell::new(&soil.name, terrain, metrics, grid, candidates)
     }
 
+    /// Makes the contact-table memory `sim`'s on-demand decisions fill (the cache's 48 MB
+    /// for the plant), touched now so that a decision on a soil never seen takes no page
+    /// faults for its tables (docs/contact_model.md, "Memory"). Returns the bytes kept ready.
+    pub fn reserve_memory(sim: &dyn CandidateSimulator) -> usize {
+        match sim.on_demand_table_bytes() {
+            0 => 0,
+            bytes => crate::physics::ContactTable::reserve_memory(bytes),
+        }
+    }
+
     /// As [`OnDemand::decide`] with exactly the simulator given (no on-demand variant), one
     /// candidate after the other: the reference the faster path is tested against.
     pub fn decide_with(

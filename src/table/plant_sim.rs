@@ -11,7 +11,7 @@ use super::build::CandidateSimulator;
 use super::grid::{Candidate, RunSpec, TerrainKind};
 use super::score::Metrics;
 use crate::error::{Error, Result};
-use crate::physics::{ContactModel, Soil};
+use crate::physics::{ContactModel, ContactTable, Soil};
 use crate::plant::{
     Drive, Plant, PlantState, RoverConfig, RunSums, Setup, Start, Terrain, STUCK_SLIP,
 };
@@ -144,6 +144,13 @@ impl CandidateSimulator for PlantSimulator {
 
     fn for_on_demand(&self) -> Option<Box<dyn CandidateSimulator>> {
         Some(Box::new(PlantSimulator::for_on_demand(self)))
+    }
+
+    fn on_demand_table_bytes(&self) -> usize {
+        match PlantSimulator::for_on_demand(self).contact {
+            ContactModel::Tabulated => ContactTable::MEMORY_BUDGET_BYTES,
+            ContactModel::Exact => 0,
+        }
     }
 
     fn width_for(&self, radius_m: f64) -> Result<f64> {

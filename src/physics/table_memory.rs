@@ -1,0 +1,357 @@
+//! Memory of the contact tables: fixed-size blocks of lazily filled nodes that a table hands
+//! back when it goes and the next table takes, so that a table filling during an on-demand
+//! decision reuses memory already touched instead of asking the allocator (and the kernel,
+//! one page fault per fresh 4 KB) for new. The blocks can also be reserved ahead of the first
+//! decision (docs/contact_model.md, "Memory").
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Mutex, OnceLock};
+
+use super::rigid_quadrature::StressNodes;
+
+/// Nodes along each side of a tile of a table's grid nodes.
+pub(super) const TILE: usize = 8;
+/// Cells along each side of a tile of gathered stencils (≈ 6 KB each).
+pub(super) const CELL_TILE: usize = 4;
+/// Nodes along each side of a tile of a soil's shared stress nodes (≈ 9 KB each).
+pub(super) const STRESS_TILE: usize = 4;
+/// Nodes in such a tile.
+pub(super) const STRESS_N: usize = STRESS_TILE * STRESS_TILE;
+
+/// A tile of grid nodes (Fx, Fz, T), each computed on first use.
+pub(super) type NodeBlock = Block<[f64; 3], { TILE * TILE }>;
+/// The 4 × 4 nodes around each cell of a tile (Fx, Fz, T), gathered on the cell's first use
+/// so that a look-up reads one contiguous block.
+pub(super) type CellBlock = Block<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>;
+/// A tile of a soil's stress nodes, each made on first use (`None`: no contact there).
+pub(super) type StressBlock = Block<Option<StressNodes>, STRESS_N>;
+
+/// A block of `N` cells, each filled on first use.
+pub(super) type Block<T, const N: usize> = Box<[OnceLock<T>; N]>;
+
+/// An index of `len` slots for blocks, the table's map from tile number to tile.
+pub(super) type Index<T> = Box<[OnceLock<T>]>;
+
+/// A block of `N` empty cells, made in place on the heap (not on the stack and moved).
+fn empty_block<T, const N: usize>() -> Block<T, N> {
+    let cells: Box<[OnceLock<T>]> = (0..N).map(|_| OnceLock::new()).collect();
+    // (The length is N by construction; the fallback is never taken.)
+    cells
+        .try_into()
+        .unwrap_or_else(|_| Box::new(std::array::from_fn(|_| OnceLock::new())))
+}
+
+/// Heap bytes of such a block.
+pub(super) fn block_bytes<T, const N: usize>() -> usize {
+    std::mem::size_of::<[OnceLock<T>; N]>()
+}
+
+/// Heap bytes of an index of `len` slots.
+pub(super) fn index_bytes<T>(len: usize) -> usize {
+    len * std::mem::size_of::<OnceLock<T>>()
+}
+
+/// Free blocks of one kind.
+struct Pool<B> {
+    free: Mutex<Vec<B>>,
+}
+
+impl<B> Pool<B> {
+    const fn new() -> Pool<B> {
+        Pool {
+            free: Mutex::new(Vec::new()),
+        }
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, Vec<B>> {
+        // (A poisoned lock only means another thread panicked holding it; the list is whole.)
+        self.free.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    fn pop(&self) -> Option<B> {
+        self.lock().pop()
+    }
+
+    fn push(&self, b: B) {
+        self.lock().push(b);
+    }
+
+    /// Free blocks held.
+    #[cfg(test)]
+    fn len(&self) -> usize {
+        self.lock().len()
+    }
+}
+
+/// The blocks one set of contact tables lives in, counted against one budget: the blocks in
+/// use and the free ones together. Beyond it a block handed back goes to the allocator, and a
+/// block asked for first makes tables nobody uses hand theirs back (`reclaim`).
+struct Memory {
+    /// Bytes the free blocks hold.
+    pooled: AtomicUsize,
+    /// Bytes the blocks and indexes in use hold.
+    live: AtomicUsize,
+    /// Most bytes the blocks may hold, free and in use.
+    budget: usize,
+    /// Drops one table nobody uses (its blocks come back); false when there is none.
+    reclaim: Option<fn() -> bool>,
+    /// Blocks and indexes served from the pools, and made new.
+    reused: AtomicUsize,
+    made: AtomicUsize,
+}
+
+impl Memory {
+    const fn new(budget: usize, reclaim: Option<fn() -> bool>) -> Memory {
+        Memory {
+            pooled: AtomicUsize::new(0),
+            live: AtomicUsize::new(0),
+            budget,
+            reclaim,
+            reused: AtomicUsize::new(0),
+            made: AtomicUsize::new(0),
+        }
+    }
+
+    /// A free block of `bytes` from `pool`; at the budget, first one that tables nobody uses
+    /// hand back (`reclaim`). `None`: make a new one.
+    fn free<B>(&self, pool: &Pool<B>, bytes: usize) -> Option<B> {
+        let mut free = pool.pop();
+        if let Some(reclaim) = self.reclaim {
+            while free.is_none() && self.held() + bytes > self.budget && reclaim() {
+                free = pool.pop();
+            }
+        }
+        self.live.fetch_add(bytes, Ordering::Relaxed);
+        if free.is_some() {
+            self.pooled.fetch_sub(bytes, Ordering::Relaxed);
+            self.reused.fetch_add(1, Ordering::Relaxed);
+        } else {
+            self.made.fetch_add(1, Ordering::Relaxed);
+        }
+        free
+    }
+
+    /// An empty block: a free one (reclaimed at the budget) or a new one.
+    fn block<T, const N: usize>(&self, pool: &Pool<Block<T, N>>) -> Block<T, N> {
+        self.free(pool, block_bytes::<T, N>())
+            .unwrap_or_else(empty_block)
+    }
+
+    /// Empties `b` and keeps it for the next table, within the budget.
+    fn give_block<T, const N: usize>(&self, pool: &Pool<Block<T, N>>, mut b: Block<T, N>) {
+        for c in b.iter_mut() {
+            c.take();
+        }
+        let bytes = block_bytes::<T, N>();
+        self.live.fetch_sub(bytes, Ordering::Relaxed);
+        if self.admit(bytes) {
+            pool.push(b);
+        }
+    }
+
+    /// An index of `len` empty slots: a free one (reclaimed at the budget) or a new one.
+    /// (Every index of a pool has the grid's length; one of another is not used.)
+    fn index<T>(&self, pool: &Pool<Index<T>>, len: usize) -> Index<T> {
+        match self.free(pool, index_bytes::<T>(len)) {
+            Some(b) if b.len() == len => b,
+            _ => (0..len).map(|_| OnceLock::new()).collect(),
+        }
+    }
+
+    /// Keeps index `b` for the next table, within the budget; its slots must be emptied
+    /// first (their blocks handed back to their own pools), any left are dropped.
+    fn give_index<T>(&self, pool: &Pool<Index<T>>, mut b: Index<T>) {
+        for c in b.iter_mut() {
+            c.take();
+        }
+        let bytes = index_bytes::<T>(b.len());
+        self.live.fetch_sub(bytes, Ordering::Relaxed);
+        if self.admit(bytes) {
+            pool.push(b);
+        }
+    }
+
+    /// Bytes in use and free together.
+    fn held(&self) -> usize {
+        self.live.load(Ordering::Relaxed) + self.pooled.load(Ordering::Relaxed)
+    }
+
+    /// Counts `bytes` into the pools if the budget allows (free and in use together).
+    fn admit(&self, bytes: usize) -> bool {
+        let live = self.live.load(Ordering::Relaxed);
+        self.pooled
+            .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |p| {
+                (live + p + bytes <= self.budget).then_some(p + bytes)
+            })
+            .is_ok()
+    }
+
+    /// Bytes the free blocks hold.
+    fn pooled_bytes(&self) -> usize {
+        self.pooled.load(Ordering::Relaxed)
+    }
+
+    /// Blocks and indexes served from the pools, and made new, so far.
+    fn counts(&self) -> (usize, usize) {
+        (
+            self.reused.load(Ordering::Relaxed),
+            self.made.load(Ordering::Relaxed),
+        )
+    }
+
+    /// Makes a new block and pools it, if the budget allows (reservation ahead of use).
+    fn add_block<T, const N: usize>(&self, pool: &Pool<Block<T, N>>) -> bool {
+        let ok = self.admit(block_bytes::<T, N>());
+        if ok {
+            pool.push(empty_block());
+        }
+        ok
+    }
+
+    /// Makes a new index of `len` slots and pools it, if the budget allows.
+    fn add_index<T>(&self, pool: &Pool<Index<T>>, len: usize) -> bool {
+        let ok = self.admit(index_bytes::<T>(len));
+        if ok {
+            pool.push((0..len).map(|_| OnceLock::new()).collect());
+        }
+        ok
+    }
+}
+
+/// The pools of a set of contact tables: the process's ([`TableMemory::process`]) or a
+/// test's own.
+pub(super) struct TableMemory {
+    memory: Memory,
+    nodes: Pool<NodeBlock>,
+    cells: Pool<CellBlock>,
+    stress: Pool<StressBlock>,
+    node_index: Pool<Index<NodeBlock>>,
+    cell_index: Pool<Index<CellBlock>>,
+    stress_index: Pool<Index<StressBlock>>,
+}
+
+/// Blocks per round of a reservation: cells, node tiles, stress tiles, in the proportions the
+/// nine tables of a cold decision on a 35° slope took (2,745 / 1,716 / 1,022; over a 0.2 m
+/// bump 862 / 398 / 194).
+const RESERVE_ROUND: [usize; 3] = [8, 5, 3];
+/// Tables whose indexes a reservation makes (145 KB each): the candidates of four decisions,
+/// which the cache still holds when the next one makes its tables.
+const RESERVE_TABLES: usize = 36;
+
+impl TableMemory {
+    /// Pools within `budget` bytes; at the budget a block asked for first calls `reclaim`
+    /// (which drops one table nobody uses, false when there is none).
+    pub(super) const fn new(budget: usize, reclaim: Option<fn() -> bool>) -> TableMemory {
+        TableMemory {
+            memory: Memory::new(budget, reclaim),
+            nodes: Pool::new(),
+            cells: Pool::new(),
+            stress: Pool::new(),
+            node_index: Pool::new(),
+            cell_index: Pool::new(),
+            stress_index: Pool::new(),
+        }
+    }
+
+    pub(super) fn node_block(&self) -> NodeBlock {
+        self.memory.block(&self.nodes)
+    }
+
+    pub(super) fn cell_block(&self) -> CellBlock {
+        self.memory.block(&self.cells)
+    }
+
+    pub(super) fn stress_block(&self) -> StressBlock {
+        self.memory.block(&self.stress)
+    }
+
+    pub(super) fn node_index(&self, len: usize) -> Index<NodeBlock> {
+        self.memory.index(&self.node_index, len)
+    }
+
+    pub(super) fn cell_index(&self, len: usize) -> Index<CellBlock> {
+        self.memory.index(&self.cell_index, len)
+    }
+
+    pub(super) fn stress_index(&self, len: usize) -> Index<StressBlock> {
+        self.memory.index(&self.stress_index, len)
+    }
+
+    /// Takes back the memory of a table that goes: its tiles, then its indexes.
+    pub(super) fn give_table(&self, mut nodes: Index<NodeBlock>, mut cells: Index<CellBlock>) {
+        for slot in nodes.iter_mut() {
+            if let Some(b) = slot.take() {
+                self.memory.give_block(&self.nodes, b);
+            }
+        }
+        for slot in cells.iter_mut() {
+            if let Some(b) = slot.take() {
+                self.memory.give_block(&self.cells, b);
+            }
+        }
+        self.memory.give_index(&self.node_index, nodes);
+        self.memory.give_index(&self.cell_index, cells);
+    }
+
+    /// Takes back the memory of a soil's stress nodes that go.
+    pub(super) fn give_stress(&self, mut tiles: Index<StressBlock>) {
+        for slot in tiles.iter_mut() {
+            if let Some(b) = slot.take() {
+                self.memory.give_block(&self.stress, b);
+            }
+        }
+        self.memory.give_index(&self.stress_index, tiles);
+    }
+
+    /// Makes free blocks until the pools hold `bytes` (or the budget is reached): the indexes
+    /// of 36 tables (of `lens`: node tiles, cell tiles and stress tiles per table) and four
+    /// soils, then tiles in the proportions of a decision. Making a block touches every page
+    /// of it, so a table filling on these takes no page faults. Returns the bytes pooled.
+    pub(super) fn reserve(&self, bytes: usize, lens: [usize; 3]) -> usize {
+        let want = bytes.min(self.memory.budget);
+        let m = &self.memory;
+        let room = || m.pooled_bytes() < want;
+        let mut ok = true;
+        for k in 0..RESERVE_TABLES {
+            if k % 9 == 0 {
+                ok &= room() && m.add_index(&self.stress_index, lens[2]);
+            }
+            ok &= room()
+                && m.add_index(&self.node_index, lens[0])
+                && m.add_index(&self.cell_index, lens[1]);
+        }
+        while ok && room() {
+            for _ in 0..RESERVE_ROUND[0] {
+                ok &= m.add_block(&self.cells);
+            }
+            for _ in 0..RESERVE_ROUND[1] {
+                ok &= m.add_block(&self.nodes);
+            }
+            for _ in 0..RESERVE_ROUND[2] {
+                ok &= m.add_block(&self.stress);
+            }
+        }
+        m.pooled_bytes()
+    }
+
+    /// Bytes the free blocks hold.
+    pub(super) fn pooled_bytes(&self) -> usize {
+        self.memory.pooled_bytes()
+    }
+
+    /// Bytes the blocks and indexes in use hold.
+    pub(super) fn live_bytes(&self) -> usize {
+        self.memory.live.load(Ordering::Relaxed)
+    }
+
+    /// Blocks (and indexes) served from the pools, and made new, so far.
+    pub(super) fn counts(&self) -> (usize, usize) {
+        self.memory.counts()
+    }
+
+    /// Free blocks of each kind: node tiles, cell tiles, stress tiles.
+    #[cfg(test)]
+    pub(super) fn free_blocks(&self) -> [usize; 3] {
+        [self.nodes.len(), self.cells.len(), self.stress.len()]
+    }
+}
