@@ -316,26 +316,17 @@ impl ContactTable {
         }
     }
 
-    /// Makes `bytes` of table memory ahead of use (at most the cache's budget, 48 MB): the
-    /// tiles the nine tables of a cold on-demand decision fill, touched once now so that the
-    /// decision takes no page faults for them. Tables that go hand their tiles back for the
-    /// next ones either way. Returns the bytes kept ready.
+    /// Makes `bytes` of table memory ahead of use (within the tables' memory bound, twice the
+    /// cache's budget): the tiles the nine tables of a cold on-demand decision fill, touched
+    /// once now so that the decision takes no page faults for them. Tables that go hand their
+    /// tiles back for the next ones either way. Returns the bytes kept ready.
     pub fn reserve_memory(bytes: usize) -> usize {
         PROCESS_MEMORY.reserve(bytes, Self::index_lens())
     }
 
-    /// The cache's budget, bytes: what [`ContactTable::reserve_memory`] can keep at most.
+    /// The cache's budget, bytes (48 MB): what the node makes ready with
+    /// [`ContactTable::reserve_memory`] at start.
     pub const MEMORY_BUDGET_BYTES: usize = CACHE_BUDGET_BYTES;
-
-    /// The process's table memory: bytes in use, bytes free and kept ready, and the blocks
-    /// served from the free ones and made new so far.
-    pub fn memory_use() -> (usize, usize, (usize, usize)) {
-        (
-            PROCESS_MEMORY.live_bytes(),
-            PROCESS_MEMORY.pooled_bytes(),
-            PROCESS_MEMORY.counts(),
-        )
-    }
 
     /// The shared table of `soil` and `wheel` (made on first request, kept in a bounded cache).
     pub fn shared(soil: &Soil, wheel: &Wheel) -> Arc<ContactTable> {

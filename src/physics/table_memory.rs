@@ -192,6 +192,7 @@ impl Memory {
     }
 
     /// Blocks and indexes served from the pools, and made new, so far.
+    #[cfg(test)]
     fn counts(&self) -> (usize, usize) {
         (
             self.reused.load(Ordering::Relaxed),
@@ -335,16 +336,13 @@ impl TableMemory {
     }
 
     /// Bytes the free blocks hold.
+    #[cfg(test)]
     pub(super) fn pooled_bytes(&self) -> usize {
         self.memory.pooled_bytes()
     }
 
-    /// Bytes the blocks and indexes in use hold.
-    pub(super) fn live_bytes(&self) -> usize {
-        self.memory.live.load(Ordering::Relaxed)
-    }
-
     /// Blocks (and indexes) served from the pools, and made new, so far.
+    #[cfg(test)]
     pub(super) fn counts(&self) -> (usize, usize) {
         self.memory.counts()
     }
