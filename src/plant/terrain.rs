@@ -480,8 +480,12 @@ impl Terrain {
         // is measured again for its point, and pays for the root and its normal.
         let mut best = (f64::INFINITY, usize::MAX);
         if let (Some(window), Some(inv)) = (self.pts.get(lo..hi), self.inv_len2.get(lo..)) {
-            for (k, (w, inv_len2)) in window.windows(2).zip(inv).enumerate() {
-                let d2 = (centre - Self::foot(w[0], w[1], *inv_len2, centre).0).norm_squared();
+            // (Segment k runs from window[k] to ends[k]. Zipped slices, not `windows(2)`:
+            // LLVM reliably makes them a counted loop; `windows` it sometimes left with the
+            // iterator's state spilled to the stack, a quarter more instructions here.)
+            let ends = window.get(1..).unwrap_or(&[]);
+            for (k, ((a, b), inv_len2)) in window.iter().zip(ends).zip(inv).enumerate() {
+                let d2 = (centre - Self::foot(*a, *b, *inv_len2, centre).0).norm_squared();
                 if d2 < best.0 {
                     best = (d2, lo + k);
                 }
