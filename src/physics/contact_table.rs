@@ -866,4 +866,36 @@ mod tests {
         assert!(SMALL.pooled_bytes() <= 1 << 20);
         assert!(SMALL.pooled_bytes() > 0);
     }
+
+    /// At its bound with no free block of the kind a table needs, the memory first hands free
+    /// blocks of other kinds back to the allocator; it drops tables for theirs only when no
+    /// free block is left.
+    #[test]
+    fn at_the_bound_free_blocks_go_before_any_table() {
+        static RECLAIMS: AtomicUsize = AtomicUsize::new(0);
+        fn counted() -> bool {
+            RECLAIMS.fetch_add(1, Ordering::Relaxed);
+            false
+        }
+        static BOUND: TableMemory = TableMemory::new(4 << 20, Some(counted));
+        // Indexes only: every tile a table takes is a kind the pools do not hold.
+        let kept = BOUND.reserve(4 << 20, ContactTable::index_lens());
+        assert!(kept > 3 << 20 && BOUND.free_blocks() == [0; 3], "{kept}");
+        let mut soil = Soil::builtin("sandy_loam").unwrap();
+        soil.kphi *= 1.0 + 7e-9;
+        let a = ContactTable::in_memory(&soil, &Wheel::new(0.15, 0.2).unwrap(), &BOUND);
+        sweep(&a);
+        assert!(a.bytes() + a.stress_bytes() > 1 << 20);
+        assert_eq!(
+            RECLAIMS.load(Ordering::Relaxed),
+            0,
+            "free indexes went first"
+        );
+        assert!(BOUND.held_bytes() <= 4 << 20);
+        // Past the bound with nothing free left: the memory asks for an idle table.
+        let b = ContactTable::in_memory(&soil, &Wheel::new(0.13, 0.2).unwrap(), &BOUND);
+        fill(&b);
+        assert!(BOUND.pooled_bytes() == 0 && BOUND.held_bytes() > 4 << 20);
+        assert!(RECLAIMS.load(Ordering::Relaxed) > 0);
+    }
 }

@@ -112,12 +112,20 @@ impl Memory {
         }
     }
 
-    /// A free block of `bytes` from `pool`; at the budget, first one that tables nobody uses
-    /// hand back (`reclaim`). `None`: make a new one.
-    fn free<B>(&self, pool: &Pool<B>, bytes: usize) -> Option<B> {
+    /// A free block of `bytes` from `pool`. At the budget with none of this kind free, first
+    /// the free blocks of other kinds go to the allocator (`trim`, one a call, false when
+    /// none is left), then tables nobody uses are dropped for theirs (`reclaim`). `None`:
+    /// make a new one.
+    fn free<B>(&self, pool: &Pool<B>, bytes: usize, trim: &dyn Fn() -> bool) -> Option<B> {
         let mut free = pool.pop();
         if let Some(reclaim) = self.reclaim {
-            while free.is_none() && self.held() + bytes > self.budget && reclaim() {
+            while free.is_none() && self.held() + bytes > self.budget {
+                if trim() {
+                    continue;
+                }
+                if !reclaim() {
+                    break;
+                }
                 free = pool.pop();
             }
         }
@@ -131,10 +139,25 @@ impl Memory {
         free
     }
 
-    /// An empty block: a free one (reclaimed at the budget) or a new one.
-    fn block<T, const N: usize>(&self, pool: &Pool<Block<T, N>>) -> Block<T, N> {
-        self.free(pool, block_bytes::<T, N>())
+    /// An empty block: a free one (see [`Memory::free`]) or a new one.
+    fn block<T, const N: usize>(
+        &self,
+        pool: &Pool<Block<T, N>>,
+        trim: &dyn Fn() -> bool,
+    ) -> Block<T, N> {
+        self.free(pool, block_bytes::<T, N>(), trim)
             .unwrap_or_else(empty_block)
+    }
+
+    /// Drops one free block of `pool` to the allocator; false when the pool is empty.
+    fn drop_free<B>(&self, pool: &Pool<B>, bytes: impl Fn(&B) -> usize) -> bool {
+        match pool.pop() {
+            Some(b) => {
+                self.pooled.fetch_sub(bytes(&b), Ordering::Relaxed);
+                true
+            }
+            None => false,
+        }
     }
 
     /// Empties `b` and keeps it for the next table, within the budget.
@@ -149,10 +172,10 @@ impl Memory {
         }
     }
 
-    /// An index of `len` empty slots: a free one (reclaimed at the budget) or a new one.
+    /// An index of `len` empty slots: a free one (see [`Memory::free`]) or a new one.
     /// (Every index of a pool has the grid's length; one of another is not used.)
-    fn index<T>(&self, pool: &Pool<Index<T>>, len: usize) -> Index<T> {
-        match self.free(pool, index_bytes::<T>(len)) {
+    fn index<T>(&self, pool: &Pool<Index<T>>, len: usize, trim: &dyn Fn() -> bool) -> Index<T> {
+        match self.free(pool, index_bytes::<T>(len), trim) {
             Some(b) if b.len() == len => b,
             _ => (0..len).map(|_| OnceLock::new()).collect(),
         }
@@ -255,27 +278,41 @@ impl TableMemory {
     }
 
     pub(super) fn node_block(&self) -> NodeBlock {
-        self.memory.block(&self.nodes)
+        self.memory.block(&self.nodes, &|| self.trim())
     }
 
     pub(super) fn cell_block(&self) -> CellBlock {
-        self.memory.block(&self.cells)
+        self.memory.block(&self.cells, &|| self.trim())
     }
 
     pub(super) fn stress_block(&self) -> StressBlock {
-        self.memory.block(&self.stress)
+        self.memory.block(&self.stress, &|| self.trim())
     }
 
     pub(super) fn node_index(&self, len: usize) -> Index<NodeBlock> {
-        self.memory.index(&self.node_index, len)
+        self.memory.index(&self.node_index, len, &|| self.trim())
     }
 
     pub(super) fn cell_index(&self, len: usize) -> Index<CellBlock> {
-        self.memory.index(&self.cell_index, len)
+        self.memory.index(&self.cell_index, len, &|| self.trim())
     }
 
     pub(super) fn stress_index(&self, len: usize) -> Index<StressBlock> {
-        self.memory.index(&self.stress_index, len)
+        self.memory.index(&self.stress_index, len, &|| self.trim())
+    }
+
+    /// Drops one free block or index, of whichever kind has one, to the allocator; false
+    /// when the pools are empty.
+    fn trim(&self) -> bool {
+        let m = &self.memory;
+        m.drop_free(&self.cells, |_| {
+            block_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>()
+        }) || m.drop_free(&self.stress, |_| {
+            block_bytes::<Option<StressNodes>, STRESS_N>()
+        }) || m.drop_free(&self.nodes, |_| block_bytes::<[f64; 3], { TILE * TILE }>())
+            || m.drop_free(&self.cell_index, |b| index_bytes::<CellBlock>(b.len()))
+            || m.drop_free(&self.node_index, |b| index_bytes::<NodeBlock>(b.len()))
+            || m.drop_free(&self.stress_index, |b| index_bytes::<StressBlock>(b.len()))
     }
 
     /// Takes back the memory of a table that goes: its tiles, then its indexes.
@@ -345,6 +382,12 @@ impl TableMemory {
     #[cfg(test)]
     pub(super) fn counts(&self) -> (usize, usize) {
         self.memory.counts()
+    }
+
+    /// Bytes in use and free together.
+    #[cfg(test)]
+    pub(super) fn held_bytes(&self) -> usize {
+        self.memory.held()
     }
 
     /// Free blocks of each kind: node tiles, cell tiles, stress tiles.
