@@ -84,8 +84,9 @@ impl<B> Pool<B> {
 }
 
 /// The blocks one set of contact tables lives in, counted against one budget: the blocks in
-/// use and the free ones together. Beyond it a block handed back goes to the allocator, and a
-/// block asked for first makes tables nobody uses hand theirs back (`reclaim`).
+/// use and the free ones together. Beyond it a block handed back goes to the allocator; at it
+/// a block asked for first makes free blocks of other kinds go to the allocator, then tables
+/// nobody uses hand theirs back (`reclaim`).
 struct Memory {
     /// Bytes the free blocks hold.
     pooled: AtomicUsize,
@@ -242,8 +243,8 @@ impl Memory {
     }
 }
 
-/// The pools of a set of contact tables: the process's ([`TableMemory::process`]) or a
-/// test's own.
+/// The pools of a set of contact tables: the process's (`PROCESS_MEMORY` of
+/// `contact_table.rs`) or a test's own.
 pub(super) struct TableMemory {
     memory: Memory,
     nodes: Pool<NodeBlock>,
