@@ -24,8 +24,8 @@ use super::contact::{
 use super::rigid_quadrature::StressNodes;
 use super::soil::Soil;
 use super::table_memory::{
-    block_bytes, index_bytes, CellBlock, Index, NodeBlock, StressBlock, TableMemory, CELL_TILE,
-    STRESS_N, STRESS_TILE, TILE,
+    index_bytes, CellBlock, Index, NodeBlock, StressBlock, TableMemory, CELL_BLOCK_BYTES,
+    CELL_TILE, NODE_BLOCK_BYTES, STRESS_BLOCK_BYTES, STRESS_TILE, TILE,
 };
 
 /// Which rigid-wheel contact model the plant evaluates.
@@ -147,10 +147,7 @@ impl SoilStress {
     fn at(&self, soil: &Soil, i: usize, j: usize) -> Option<&StressNodes> {
         let tile = self.tiles[(i / STRESS_TILE) * self.tiles_per_row + j / STRESS_TILE]
             .get_or_init(|| {
-                self.bytes.fetch_add(
-                    block_bytes::<Option<StressNodes>, STRESS_N>(),
-                    Ordering::Relaxed,
-                );
+                self.bytes.fetch_add(STRESS_BLOCK_BYTES, Ordering::Relaxed);
                 self.memory.stress_block()
             });
         tile[(i % STRESS_TILE) * STRESS_TILE + j % STRESS_TILE]
@@ -439,10 +436,7 @@ impl ContactTable {
     /// [`rigid_forces`](super::contact::rigid_forces) gives there.
     fn node(&self, i: usize, j: usize) -> [f64; 3] {
         let tile = self.tiles[(i / TILE) * self.tiles_per_row + j / TILE].get_or_init(|| {
-            self.bytes.fetch_add(
-                block_bytes::<[f64; 3], { TILE * TILE }>(),
-                Ordering::Relaxed,
-            );
+            self.bytes.fetch_add(NODE_BLOCK_BYTES, Ordering::Relaxed);
             self.memory.node_block()
         });
         *tile[(i % TILE) * TILE + j % TILE].get_or_init(|| {
@@ -489,10 +483,7 @@ impl ContactTable {
     fn stencil(&self, i: usize, j: usize) -> &[[f64; 3]; 16] {
         let tile = self.cells[(i / CELL_TILE) * self.cell_tiles_per_row + j / CELL_TILE]
             .get_or_init(|| {
-                self.bytes.fetch_add(
-                    block_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>(),
-                    Ordering::Relaxed,
-                );
+                self.bytes.fetch_add(CELL_BLOCK_BYTES, Ordering::Relaxed);
                 self.memory.cell_block()
             });
         tile[(i % CELL_TILE) * CELL_TILE + j % CELL_TILE].get_or_init(|| {
@@ -714,9 +705,7 @@ mod tests {
         assert_eq!((cells, table.nodes_computed()), (1, 16));
         assert_eq!(
             table.bytes(),
-            empty
-                + tiles * block_bytes::<[f64; 3], { TILE * TILE }>()
-                + block_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>()
+            empty + tiles * NODE_BLOCK_BYTES + CELL_BLOCK_BYTES
         );
     }
 

@@ -16,7 +16,7 @@ pub(super) const CELL_TILE: usize = 4;
 /// Nodes along each side of a tile of a soil's shared stress nodes (≈ 9 KB each).
 pub(super) const STRESS_TILE: usize = 4;
 /// Nodes in such a tile.
-pub(super) const STRESS_N: usize = STRESS_TILE * STRESS_TILE;
+const STRESS_N: usize = STRESS_TILE * STRESS_TILE;
 
 /// A tile of grid nodes (Fx, Fz, T), each computed on first use.
 pub(super) type NodeBlock = Block<[f64; 3], { TILE * TILE }>;
@@ -41,14 +41,55 @@ fn empty_block<T, const N: usize>() -> Block<T, N> {
         .unwrap_or_else(|_| Box::new(std::array::from_fn(|_| OnceLock::new())))
 }
 
+/// An index of `len` empty slots.
+fn empty_index<T>(len: usize) -> Index<T> {
+    (0..len).map(|_| OnceLock::new()).collect()
+}
+
 /// Heap bytes of such a block.
-pub(super) fn block_bytes<T, const N: usize>() -> usize {
+const fn block_bytes<T, const N: usize>() -> usize {
     std::mem::size_of::<[OnceLock<T>; N]>()
 }
 
 /// Heap bytes of an index of `len` slots.
 pub(super) fn index_bytes<T>(len: usize) -> usize {
     len * std::mem::size_of::<OnceLock<T>>()
+}
+
+/// Heap bytes of a node tile, a stencil tile and a stress tile.
+pub(super) const NODE_BLOCK_BYTES: usize = block_bytes::<[f64; 3], { TILE * TILE }>();
+pub(super) const CELL_BLOCK_BYTES: usize =
+    block_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>();
+pub(super) const STRESS_BLOCK_BYTES: usize = block_bytes::<Option<StressNodes>, STRESS_N>();
+
+/// What the pools hold: blocks and indexes, boxed runs of slots filled on first use.
+trait Slots {
+    /// Heap bytes held.
+    fn bytes(&self) -> usize;
+    /// Empties every slot.
+    fn clear(&mut self);
+}
+
+impl<T, const N: usize> Slots for Block<T, N> {
+    fn bytes(&self) -> usize {
+        block_bytes::<T, N>()
+    }
+    fn clear(&mut self) {
+        for c in self.iter_mut() {
+            c.take();
+        }
+    }
+}
+
+impl<T> Slots for Index<T> {
+    fn bytes(&self) -> usize {
+        index_bytes::<T>(self.len())
+    }
+    fn clear(&mut self) {
+        for c in self.iter_mut() {
+            c.take();
+        }
+    }
 }
 
 /// Free blocks of one kind.
@@ -117,25 +158,26 @@ impl Memory {
     /// the free blocks of other kinds go to the allocator (`trim`, one a call, false when
     /// none is left), then tables nobody uses are dropped for theirs (`reclaim`). `None`:
     /// make a new one.
-    fn free<B>(&self, pool: &Pool<B>, bytes: usize, trim: &dyn Fn() -> bool) -> Option<B> {
+    fn free<B: Slots>(&self, pool: &Pool<B>, bytes: usize, trim: &dyn Fn() -> bool) -> Option<B> {
         let mut free = pool.pop();
-        if let Some(reclaim) = self.reclaim {
-            while free.is_none() && self.held() + bytes > self.budget {
-                if trim() {
-                    continue;
-                }
-                if !reclaim() {
-                    break;
-                }
-                free = pool.pop();
+        while free.is_none() && self.held() + bytes > self.budget {
+            if trim() {
+                continue;
+            }
+            match self.reclaim {
+                Some(reclaim) if reclaim() => free = pool.pop(),
+                _ => break,
             }
         }
         self.live.fetch_add(bytes, Ordering::Relaxed);
-        if free.is_some() {
-            self.pooled.fetch_sub(bytes, Ordering::Relaxed);
-            self.reused.fetch_add(1, Ordering::Relaxed);
-        } else {
-            self.made.fetch_add(1, Ordering::Relaxed);
+        match &free {
+            Some(b) => {
+                self.pooled.fetch_sub(b.bytes(), Ordering::Relaxed);
+                self.reused.fetch_add(1, Ordering::Relaxed);
+            }
+            None => {
+                self.made.fetch_add(1, Ordering::Relaxed);
+            }
         }
         free
     }
@@ -150,64 +192,48 @@ impl Memory {
             .unwrap_or_else(empty_block)
     }
 
-    /// Drops one free block of `pool` to the allocator; false when the pool is empty.
-    fn drop_free<B>(&self, pool: &Pool<B>, bytes: impl Fn(&B) -> usize) -> bool {
-        match pool.pop() {
-            Some(b) => {
-                self.pooled.fetch_sub(bytes(&b), Ordering::Relaxed);
-                true
-            }
-            None => false,
-        }
-    }
-
-    /// Empties `b` and keeps it for the next table, within the budget.
-    fn give_block<T, const N: usize>(&self, pool: &Pool<Block<T, N>>, mut b: Block<T, N>) {
-        for c in b.iter_mut() {
-            c.take();
-        }
-        let bytes = block_bytes::<T, N>();
-        self.live.fetch_sub(bytes, Ordering::Relaxed);
-        if self.admit(bytes) {
-            pool.push(b);
-        }
-    }
-
     /// An index of `len` empty slots: a free one (see [`Memory::free`]) or a new one.
     /// (Every index of a pool has the grid's length; one of another is not used.)
     fn index<T>(&self, pool: &Pool<Index<T>>, len: usize, trim: &dyn Fn() -> bool) -> Index<T> {
         match self.free(pool, index_bytes::<T>(len), trim) {
             Some(b) if b.len() == len => b,
-            _ => (0..len).map(|_| OnceLock::new()).collect(),
+            _ => empty_index(len),
         }
     }
 
-    /// Keeps index `b` for the next table, within the budget; its slots must be emptied
-    /// first (their blocks handed back to their own pools), any left are dropped.
-    fn give_index<T>(&self, pool: &Pool<Index<T>>, mut b: Index<T>) {
-        for c in b.iter_mut() {
-            c.take();
-        }
-        let bytes = index_bytes::<T>(b.len());
-        self.live.fetch_sub(bytes, Ordering::Relaxed);
-        if self.admit(bytes) {
+    /// Empties `b` (a block, or an index whose blocks went back to their own pools) and keeps
+    /// it for the next table, within the budget.
+    fn give<B: Slots>(&self, pool: &Pool<B>, mut b: B) {
+        b.clear();
+        self.live.fetch_sub(b.bytes(), Ordering::Relaxed);
+        self.add(pool, b);
+    }
+
+    /// Pools `b` if the budget allows (free and in use together); true if it did.
+    fn add<B: Slots>(&self, pool: &Pool<B>, b: B) -> bool {
+        let (live, bytes) = (self.live.load(Ordering::Relaxed), b.bytes());
+        let admitted = self
+            .pooled
+            .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |p| {
+                (live + p + bytes <= self.budget).then_some(p + bytes)
+            })
+            .is_ok();
+        if admitted {
             pool.push(b);
         }
+        admitted
+    }
+
+    /// Drops one free block of `pool` to the allocator; false when the pool is empty.
+    fn drop_free<B: Slots>(&self, pool: &Pool<B>) -> bool {
+        pool.pop()
+            .map(|b| self.pooled.fetch_sub(b.bytes(), Ordering::Relaxed))
+            .is_some()
     }
 
     /// Bytes in use and free together.
     fn held(&self) -> usize {
         self.live.load(Ordering::Relaxed) + self.pooled.load(Ordering::Relaxed)
-    }
-
-    /// Counts `bytes` into the pools if the budget allows (free and in use together).
-    fn admit(&self, bytes: usize) -> bool {
-        let live = self.live.load(Ordering::Relaxed);
-        self.pooled
-            .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |p| {
-                (live + p + bytes <= self.budget).then_some(p + bytes)
-            })
-            .is_ok()
     }
 
     /// Bytes the free blocks hold.
@@ -222,24 +248,6 @@ impl Memory {
             self.reused.load(Ordering::Relaxed),
             self.made.load(Ordering::Relaxed),
         )
-    }
-
-    /// Makes a new block and pools it, if the budget allows (reservation ahead of use).
-    fn add_block<T, const N: usize>(&self, pool: &Pool<Block<T, N>>) -> bool {
-        let ok = self.admit(block_bytes::<T, N>());
-        if ok {
-            pool.push(empty_block());
-        }
-        ok
-    }
-
-    /// Makes a new index of `len` slots and pools it, if the budget allows.
-    fn add_index<T>(&self, pool: &Pool<Index<T>>, len: usize) -> bool {
-        let ok = self.admit(index_bytes::<T>(len));
-        if ok {
-            pool.push((0..len).map(|_| OnceLock::new()).collect());
-        }
-        ok
     }
 }
 
@@ -306,40 +314,38 @@ impl TableMemory {
     /// when the pools are empty.
     fn trim(&self) -> bool {
         let m = &self.memory;
-        m.drop_free(&self.cells, |_| {
-            block_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>()
-        }) || m.drop_free(&self.stress, |_| {
-            block_bytes::<Option<StressNodes>, STRESS_N>()
-        }) || m.drop_free(&self.nodes, |_| block_bytes::<[f64; 3], { TILE * TILE }>())
-            || m.drop_free(&self.cell_index, |b| index_bytes::<CellBlock>(b.len()))
-            || m.drop_free(&self.node_index, |b| index_bytes::<NodeBlock>(b.len()))
-            || m.drop_free(&self.stress_index, |b| index_bytes::<StressBlock>(b.len()))
+        m.drop_free(&self.cells)
+            || m.drop_free(&self.stress)
+            || m.drop_free(&self.nodes)
+            || m.drop_free(&self.cell_index)
+            || m.drop_free(&self.node_index)
+            || m.drop_free(&self.stress_index)
     }
 
     /// Takes back the memory of a table that goes: its tiles, then its indexes.
     pub(super) fn give_table(&self, mut nodes: Index<NodeBlock>, mut cells: Index<CellBlock>) {
         for slot in nodes.iter_mut() {
             if let Some(b) = slot.take() {
-                self.memory.give_block(&self.nodes, b);
+                self.memory.give(&self.nodes, b);
             }
         }
         for slot in cells.iter_mut() {
             if let Some(b) = slot.take() {
-                self.memory.give_block(&self.cells, b);
+                self.memory.give(&self.cells, b);
             }
         }
-        self.memory.give_index(&self.node_index, nodes);
-        self.memory.give_index(&self.cell_index, cells);
+        self.memory.give(&self.node_index, nodes);
+        self.memory.give(&self.cell_index, cells);
     }
 
     /// Takes back the memory of a soil's stress nodes that go.
     pub(super) fn give_stress(&self, mut tiles: Index<StressBlock>) {
         for slot in tiles.iter_mut() {
             if let Some(b) = slot.take() {
-                self.memory.give_block(&self.stress, b);
+                self.memory.give(&self.stress, b);
             }
         }
-        self.memory.give_index(&self.stress_index, tiles);
+        self.memory.give(&self.stress_index, tiles);
     }
 
     /// Makes free blocks until the pools hold `bytes` (or the budget is reached): the indexes
@@ -353,21 +359,21 @@ impl TableMemory {
         let mut ok = true;
         for k in 0..RESERVE_TABLES {
             if k % 9 == 0 {
-                ok &= room() && m.add_index(&self.stress_index, lens[2]);
+                ok &= room() && m.add(&self.stress_index, empty_index(lens[2]));
             }
             ok &= room()
-                && m.add_index(&self.node_index, lens[0])
-                && m.add_index(&self.cell_index, lens[1]);
+                && m.add(&self.node_index, empty_index(lens[0]))
+                && m.add(&self.cell_index, empty_index(lens[1]));
         }
         while ok && room() {
             for _ in 0..RESERVE_ROUND[0] {
-                ok &= m.add_block(&self.cells);
+                ok &= m.add(&self.cells, empty_block());
             }
             for _ in 0..RESERVE_ROUND[1] {
-                ok &= m.add_block(&self.nodes);
+                ok &= m.add(&self.nodes, empty_block());
             }
             for _ in 0..RESERVE_ROUND[2] {
-                ok &= m.add_block(&self.stress);
+                ok &= m.add(&self.stress, empty_block());
             }
         }
         m.pooled_bytes()
