@@ -24,8 +24,8 @@ use super::contact::{
 use super::rigid_quadrature::StressNodes;
 use super::soil::Soil;
 use super::table_memory::{
-    index_bytes, CellBlock, Index, NodeBlock, StressBlock, TableMemory, CELL_BLOCK_BYTES,
-    CELL_TILE, NODE_BLOCK_BYTES, STRESS_BLOCK_BYTES, STRESS_TILE, TILE,
+    index_bytes, CellBlock, Index, NodeBlock, Stencil, StressBlock, TableMemory, CELL_BLOCK_BYTES,
+    CELL_TILE, NODE_BLOCK_BYTES, STENCIL_BYTES, STRESS_BLOCK_BYTES, STRESS_TILE, TILE,
 };
 
 /// Which rigid-wheel contact model the plant evaluates.
@@ -77,7 +77,7 @@ pub const SLIP_STEP: f64 = 0.01;
 
 /// Memory the shared cache keeps its tables in, bytes (least recently used dropped first
 /// beyond it). A table holds only the tiles its runs touched: about 145 KB empty, 0.2 MB
-/// after a run on flat ground or a slope, about 0.85 MB after one over a 0.2 m bump. 48 MB
+/// after a run on flat ground or a slope, about 0.45 MB after one over a 0.2 m bump. 48 MB
 /// keep the radius-grid tables of a reshaping wheel on several soils (docs/contact_model.md)
 /// beside the candidates of on-demand decisions on several soils.
 const CACHE_BUDGET_BYTES: usize = 48 << 20;
@@ -321,9 +321,11 @@ impl ContactTable {
         PROCESS_MEMORY.reserve(bytes, Self::index_lens())
     }
 
-    /// The cache's budget, bytes (48 MB): what the node makes ready with
-    /// [`ContactTable::reserve_memory`] at start.
-    pub const MEMORY_BUDGET_BYTES: usize = CACHE_BUDGET_BYTES;
+    /// What the node makes ready with [`ContactTable::reserve_memory`] at start, bytes (24 MB):
+    /// the 17.5 MB the nine tables of a cold decision on a 35° slope fill (the most of any
+    /// decision measured) and a decision over a 0.2 m bump (5.8 MB) beside them, while the
+    /// node's resident memory stays within its 50 MB (about 18 MB without them).
+    pub const RESERVE_BYTES: usize = 24 << 20;
 
     /// The shared table of `soil` and `wheel` (made on first request, kept in a bounded cache).
     pub fn shared(soil: &Soil, wheel: &Wheel) -> Arc<ContactTable> {
@@ -480,19 +482,22 @@ impl ContactTable {
     }
 
     /// The 16 nodes (i − 1 … i + 2) × (j − 1 … j + 2) around cell (i, j), row by row.
-    fn stencil(&self, i: usize, j: usize) -> &[[f64; 3]; 16] {
+    fn stencil(&self, i: usize, j: usize) -> &Stencil {
         let tile = self.cells[(i / CELL_TILE) * self.cell_tiles_per_row + j / CELL_TILE]
             .get_or_init(|| {
                 self.bytes.fetch_add(CELL_BLOCK_BYTES, Ordering::Relaxed);
                 self.memory.cell_block()
             });
         tile[(i % CELL_TILE) * CELL_TILE + j % CELL_TILE].get_or_init(|| {
-            std::array::from_fn(|k| {
-                self.node_ext(
+            self.bytes.fetch_add(STENCIL_BYTES, Ordering::Relaxed);
+            let mut stencil = self.memory.stencil();
+            for (k, v) in stencil.iter_mut().enumerate() {
+                *v = self.node_ext(
                     i as isize - 1 + (k / 4) as isize,
                     j as isize - 1 + (k % 4) as isize,
-                )
-            })
+                );
+            }
+            stencil
         })
     }
 
@@ -705,7 +710,7 @@ mod tests {
         assert_eq!((cells, table.nodes_computed()), (1, 16));
         assert_eq!(
             table.bytes(),
-            empty + tiles * NODE_BLOCK_BYTES + CELL_BLOCK_BYTES
+            empty + tiles * NODE_BLOCK_BYTES + CELL_BLOCK_BYTES + STENCIL_BYTES
         );
     }
 
@@ -800,6 +805,11 @@ mod tests {
         let held = [
             a.tiles.iter().filter(|t| t.get().is_some()).count(),
             a.cells.iter().filter(|t| t.get().is_some()).count(),
+            a.cells
+                .iter()
+                .filter_map(|t| t.get())
+                .map(|t| t.iter().filter(|c| c.get().is_some()).count())
+                .sum(),
             a.stress.tiles.iter().filter(|t| t.get().is_some()).count(),
         ];
         drop(a);
@@ -815,7 +825,7 @@ mod tests {
         );
         assert_eq!(
             REUSED.free_blocks(),
-            [0; 3],
+            [0; 4],
             "and all of it (the same cells)"
         );
         for (i, j) in [(40, 220), (80, 150), (1, 399), (280, 0)] {
@@ -869,7 +879,7 @@ mod tests {
         static BOUND: TableMemory = TableMemory::new(4 << 20, Some(counted));
         // Indexes only: every tile a table takes is a kind the pools do not hold.
         let kept = BOUND.reserve(4 << 20, ContactTable::index_lens());
-        assert!(kept > 3 << 20 && BOUND.free_blocks() == [0; 3], "{kept}");
+        assert!(kept > 3 << 20 && BOUND.free_blocks() == [0; 4], "{kept}");
         let mut soil = Soil::builtin("sandy_loam").unwrap();
         soil.kphi *= 1.0 + 7e-9;
         let a = ContactTable::in_memory(&soil, &Wheel::new(0.15, 0.2).unwrap(), &BOUND);

@@ -11,7 +11,8 @@ use super::rigid_quadrature::StressNodes;
 
 /// Nodes along each side of a tile of a table's grid nodes.
 pub(super) const TILE: usize = 8;
-/// Cells along each side of a tile of gathered stencils (≈ 6 KB each).
+/// Cells along each side of a tile of a table's cells (256 bytes of slots; each cell's
+/// stencil, 384 bytes, is kept apart and made only when a run reaches the cell).
 pub(super) const CELL_TILE: usize = 4;
 /// Nodes along each side of a tile of a soil's shared stress nodes (≈ 9 KB each).
 pub(super) const STRESS_TILE: usize = 4;
@@ -20,9 +21,13 @@ const STRESS_N: usize = STRESS_TILE * STRESS_TILE;
 
 /// A tile of grid nodes (Fx, Fz, T), each computed on first use.
 pub(super) type NodeBlock = Block<[f64; 3], { TILE * TILE }>;
-/// The 4 × 4 nodes around each cell of a tile (Fx, Fz, T), gathered on the cell's first use
+/// The 4 × 4 nodes around one cell (Fx, Fz, T), row by row, gathered on the cell's first use
 /// so that a look-up reads one contiguous block.
-pub(super) type CellBlock = Block<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>;
+pub(super) type Stencil = [[f64; 3]; 16];
+/// A tile of cells, each with its stencil once a run reaches it. (The runs of a decision
+/// reach a fifth to a third of the cells of the tiles they touch: stencils kept in the tile
+/// itself had left the rest of its 6 KB empty.)
+pub(super) type CellBlock = Block<Box<Stencil>, { CELL_TILE * CELL_TILE }>;
 /// A tile of a soil's stress nodes, each made on first use (`None`: no contact there).
 pub(super) type StressBlock = Block<Option<StressNodes>, STRESS_N>;
 
@@ -56,10 +61,10 @@ pub(super) fn index_bytes<T>(len: usize) -> usize {
     len * std::mem::size_of::<OnceLock<T>>()
 }
 
-/// Heap bytes of a node tile, a stencil tile and a stress tile.
+/// Heap bytes of a node tile, a cell tile, a stencil and a stress tile.
 pub(super) const NODE_BLOCK_BYTES: usize = block_bytes::<[f64; 3], { TILE * TILE }>();
-pub(super) const CELL_BLOCK_BYTES: usize =
-    block_bytes::<[[f64; 3]; 16], { CELL_TILE * CELL_TILE }>();
+pub(super) const CELL_BLOCK_BYTES: usize = block_bytes::<Box<Stencil>, { CELL_TILE * CELL_TILE }>();
+pub(super) const STENCIL_BYTES: usize = std::mem::size_of::<Stencil>();
 pub(super) const STRESS_BLOCK_BYTES: usize = block_bytes::<Option<StressNodes>, STRESS_N>();
 
 /// What the pools hold: blocks and indexes, boxed runs of slots filled on first use.
@@ -79,6 +84,14 @@ impl<T, const N: usize> Slots for Block<T, N> {
             c.take();
         }
     }
+}
+
+impl Slots for Box<Stencil> {
+    fn bytes(&self) -> usize {
+        STENCIL_BYTES
+    }
+    /// (A stencil is written whole before it is read again.)
+    fn clear(&mut self) {}
 }
 
 impl<T> Slots for Index<T> {
@@ -257,19 +270,19 @@ pub(super) struct TableMemory {
     memory: Memory,
     nodes: Pool<NodeBlock>,
     cells: Pool<CellBlock>,
+    stencils: Pool<Box<Stencil>>,
     stress: Pool<StressBlock>,
     node_index: Pool<Index<NodeBlock>>,
     cell_index: Pool<Index<CellBlock>>,
     stress_index: Pool<Index<StressBlock>>,
 }
 
-/// Blocks per round of a reservation: cells, node tiles, stress tiles, in the proportions the
-/// nine tables of a cold decision on a 35° slope took (2,745 / 1,716 / 1,022; over a 0.2 m
-/// bump 862 / 398 / 194).
-const RESERVE_ROUND: [usize; 3] = [8, 5, 3];
-/// Tables whose indexes a reservation makes (145 KB each): the candidates of four decisions,
-/// which the cache still holds when the next one makes its tables.
-const RESERVE_TABLES: usize = 36;
+/// Blocks per round of a reservation: stencils, cell tiles, node tiles, stress tiles, in the
+/// proportions the nine tables of a cold decision on a 35° slope took (8,560 / 2,740 / 1,716 /
+/// 1,022; over a 0.2 m bump 4,900 / 858 / 398 / 194).
+const RESERVE_ROUND: [usize; 4] = [25, 8, 5, 3];
+/// Tables whose indexes a reservation makes (145 KB each): the candidates of two decisions.
+const RESERVE_TABLES: usize = 18;
 
 impl TableMemory {
     /// Pools within `budget` bytes; at the budget a block asked for first calls `reclaim`
@@ -279,6 +292,7 @@ impl TableMemory {
             memory: Memory::new(budget, reclaim),
             nodes: Pool::new(),
             cells: Pool::new(),
+            stencils: Pool::new(),
             stress: Pool::new(),
             node_index: Pool::new(),
             cell_index: Pool::new(),
@@ -292,6 +306,13 @@ impl TableMemory {
 
     pub(super) fn cell_block(&self) -> CellBlock {
         self.memory.block(&self.cells, &|| self.trim())
+    }
+
+    /// A stencil to write (its old values, if any, are overwritten whole).
+    pub(super) fn stencil(&self) -> Box<Stencil> {
+        self.memory
+            .free(&self.stencils, STENCIL_BYTES, &|| self.trim())
+            .unwrap_or_else(|| Box::new([[0.0; 3]; 16]))
     }
 
     pub(super) fn stress_block(&self) -> StressBlock {
@@ -315,6 +336,7 @@ impl TableMemory {
     fn trim(&self) -> bool {
         let m = &self.memory;
         m.drop_free(&self.cells)
+            || m.drop_free(&self.stencils)
             || m.drop_free(&self.stress)
             || m.drop_free(&self.nodes)
             || m.drop_free(&self.cell_index)
@@ -322,7 +344,7 @@ impl TableMemory {
             || m.drop_free(&self.stress_index)
     }
 
-    /// Takes back the memory of a table that goes: its tiles, then its indexes.
+    /// Takes back the memory of a table that goes: its tiles and stencils, then its indexes.
     pub(super) fn give_table(&self, mut nodes: Index<NodeBlock>, mut cells: Index<CellBlock>) {
         for slot in nodes.iter_mut() {
             if let Some(b) = slot.take() {
@@ -330,7 +352,12 @@ impl TableMemory {
             }
         }
         for slot in cells.iter_mut() {
-            if let Some(b) = slot.take() {
+            if let Some(mut b) = slot.take() {
+                for cell in b.iter_mut() {
+                    if let Some(s) = cell.take() {
+                        self.memory.give(&self.stencils, s);
+                    }
+                }
                 self.memory.give(&self.cells, b);
             }
         }
@@ -349,8 +376,8 @@ impl TableMemory {
     }
 
     /// Makes free blocks until the pools hold `bytes` (or the budget is reached): the indexes
-    /// of 36 tables (of `lens`: node tiles, cell tiles and stress tiles per table) and four
-    /// soils, then tiles in the proportions of a decision. Making a block touches every page
+    /// of 18 tables (of `lens`: node tiles, cell tiles and stress tiles per table) and two
+    /// soils, then tiles and stencils in the proportions of a decision. Making a block touches every page
     /// of it, so a table filling on these takes no page faults. Returns the bytes pooled.
     pub(super) fn reserve(&self, bytes: usize, lens: [usize; 3]) -> usize {
         let want = bytes.min(self.memory.budget);
@@ -367,12 +394,15 @@ impl TableMemory {
         }
         while ok && room() {
             for _ in 0..RESERVE_ROUND[0] {
-                ok &= m.add(&self.cells, empty_block());
+                ok &= m.add(&self.stencils, Box::new([[0.0; 3]; 16]));
             }
             for _ in 0..RESERVE_ROUND[1] {
-                ok &= m.add(&self.nodes, empty_block());
+                ok &= m.add(&self.cells, empty_block());
             }
             for _ in 0..RESERVE_ROUND[2] {
+                ok &= m.add(&self.nodes, empty_block());
+            }
+            for _ in 0..RESERVE_ROUND[3] {
                 ok &= m.add(&self.stress, empty_block());
             }
         }
@@ -397,9 +427,14 @@ impl TableMemory {
         self.memory.held()
     }
 
-    /// Free blocks of each kind: node tiles, cell tiles, stress tiles.
+    /// Free blocks of each kind: node tiles, cell tiles, stencils, stress tiles.
     #[cfg(test)]
-    pub(super) fn free_blocks(&self) -> [usize; 3] {
-        [self.nodes.len(), self.cells.len(), self.stress.len()]
+    pub(super) fn free_blocks(&self) -> [usize; 4] {
+        [
+            self.nodes.len(),
+            self.cells.len(),
+            self.stencils.len(),
+            self.stress.len(),
+        ]
     }
 }

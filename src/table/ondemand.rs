@@ -115,9 +115,10 @@ impl OnDemand {
         Cell::new(&soil.name, terrain, metrics, grid, candidates)
     }
 
-    /// Makes the contact-table memory `sim`'s on-demand decisions fill (the cache's 48 MB
-    /// for the plant), touched now so that a decision on a soil never seen takes no page
-    /// faults for its tables (docs/contact_model.md, "Memory"). Returns the bytes kept ready.
+    /// Makes the contact-table memory `sim`'s on-demand decisions fill (24 MB for the plant,
+    /// [`crate::physics::ContactTable::RESERVE_BYTES`]), touched now so that a decision on a
+    /// soil never seen takes no page faults for its tables (docs/contact_model.md, "Memory").
+    /// Returns the bytes kept ready.
     pub fn reserve_memory(sim: &dyn CandidateSimulator) -> usize {
         match sim.on_demand_table_bytes() {
             0 => 0,

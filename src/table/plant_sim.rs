@@ -148,7 +148,7 @@ impl CandidateSimulator for PlantSimulator {
 
     fn on_demand_table_bytes(&self) -> usize {
         match PlantSimulator::for_on_demand(self).contact {
-            ContactModel::Tabulated => ContactTable::MEMORY_BUDGET_BYTES,
+            ContactModel::Tabulated => ContactTable::RESERVE_BYTES,
             ContactModel::Exact => 0,
         }
     }
