@@ -877,9 +877,10 @@ mod tests {
             false
         }
         static BOUND: TableMemory = TableMemory::new(4 << 20, Some(counted));
-        // Indexes only: every tile a table takes is a kind the pools do not hold.
-        let kept = BOUND.reserve(4 << 20, ContactTable::index_lens());
-        assert!(kept > 3 << 20 && BOUND.free_blocks() == [0; 4], "{kept}");
+        // Indexes only (a reservation makes those of 18 tables, 2.7 MB, before any block):
+        // every block a table takes is a kind the pools do not hold.
+        let kept = BOUND.reserve(5 << 19, ContactTable::index_lens());
+        assert!(kept > 9 << 18 && BOUND.free_blocks() == [0; 4], "{kept}");
         let mut soil = Soil::builtin("sandy_loam").unwrap();
         soil.kphi *= 1.0 + 7e-9;
         let a = ContactTable::in_memory(&soil, &Wheel::new(0.15, 0.2).unwrap(), &BOUND);
