@@ -488,17 +488,23 @@ impl ContactTable {
                 self.bytes.fetch_add(CELL_BLOCK_BYTES, Ordering::Relaxed);
                 self.memory.cell_block()
             });
-        tile[(i % CELL_TILE) * CELL_TILE + j % CELL_TILE].get_or_init(|| {
-            self.bytes.fetch_add(STENCIL_BYTES, Ordering::Relaxed);
-            let mut stencil = self.memory.stencil();
-            for (k, v) in stencil.iter_mut().enumerate() {
-                *v = self.node_ext(
-                    i as isize - 1 + (k / 4) as isize,
-                    j as isize - 1 + (k % 4) as isize,
-                );
-            }
-            stencil
-        })
+        tile[(i % CELL_TILE) * CELL_TILE + j % CELL_TILE].get_or_init(|| self.gather(i, j))
+    }
+
+    /// The stencil of cell (i, j), gathered on the cell's first use (kept out of line: the
+    /// look-up's own path is the one every step takes).
+    #[cold]
+    #[inline(never)]
+    fn gather(&self, i: usize, j: usize) -> Box<Stencil> {
+        self.bytes.fetch_add(STENCIL_BYTES, Ordering::Relaxed);
+        let mut stencil = self.memory.stencil();
+        for (k, v) in stencil.iter_mut().enumerate() {
+            *v = self.node_ext(
+                i as isize - 1 + (k / 4) as isize,
+                j as isize - 1 + (k % 4) as isize,
+            );
+        }
+        stencil
     }
 
     /// Fx, Fz, T at entry angle `entry_rad` and slip `slip` (both held inside the grid), with

@@ -62,6 +62,7 @@ pub enum TableLookup<'a> {
 impl TableLookup<'_> {
     /// Fx, Fz, T at (`entry_rad`, `slip`) and, when `with_slip_slope`, ∂/∂s
     /// ([`ContactTable::forces_in_motion`], blended in radius while reshaping).
+    #[inline]
     pub fn forces_in_motion(
         &self,
         entry_rad: f64,
@@ -137,6 +138,7 @@ impl TableSet {
 
     /// The table(s) of `soil` (the terrain's soil `index`) for this step's `wheel`; `None`
     /// when the quadrature must answer (reshaping without a shape path).
+    #[inline]
     pub(crate) fn get(
         &mut self,
         index: usize,
