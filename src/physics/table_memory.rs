@@ -377,8 +377,9 @@ impl TableMemory {
 
     /// Makes free blocks until the pools hold `bytes` (or the budget is reached): the indexes
     /// of 18 tables (of `lens`: node tiles, cell tiles and stress tiles per table) and two
-    /// soils, then tiles and stencils in the proportions of a decision. Making a block touches every page
-    /// of it, so a table filling on these takes no page faults. Returns the bytes pooled.
+    /// soils, then tiles and stencils in the proportions of a decision. Making a block
+    /// touches every page of it, so a table filling on these takes no page faults. Returns
+    /// the bytes pooled.
     pub(super) fn reserve(&self, bytes: usize, lens: [usize; 3]) -> usize {
         let want = bytes.min(self.memory.budget);
         let m = &self.memory;
