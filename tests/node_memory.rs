@@ -7,7 +7,9 @@ mod common;
 
 use common::peer::Proc;
 
+use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
+use std::sync::mpsc::RecvTimeoutError;
 use std::time::{Duration, Instant};
 
 /// A `kB` field of /proc/PID/status (`VmRSS`, `VmHWM`).
@@ -23,36 +25,45 @@ fn status_kb(pid: u32, field: &str) -> Option<u64> {
 
 #[test]
 fn the_node_with_its_shipped_defaults_starts_within_50_mb() {
-    let dir = tempfile::tempdir().unwrap();
     let dom = common::domain::domain();
-    let log = dir.path().join("node.log");
     let child = Command::new(env!("CARGO_BIN_EXE_wheel-reconfig"))
         .arg("node")
         .env("ROS_DOMAIN_ID", dom.id.to_string())
         .env("RUST_LOG", "info")
         .stdout(Stdio::null())
-        .stderr(std::fs::File::create(&log).unwrap())
+        .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let mut node = Proc(child, log.clone());
+    let mut node = Proc(child, Default::default());
     let pid = node.0.id();
-    // Up: the node names its topics once its table, controller and on-demand memory are made.
-    let deadline = Instant::now() + Duration::from_secs(60);
-    let text = loop {
-        let text = std::fs::read_to_string(&log).unwrap_or_default();
-        if text.contains(" on domain ") {
-            break text;
+    // Up: the node names its topics once its table, controller and on-demand memory are
+    // made. Its log lines arrive on a channel; the wait ends with that line, the log's end
+    // (the node exited) or the deadline.
+    let (tx, rx) = std::sync::mpsc::channel();
+    let stderr = node.0.stderr.take().unwrap();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+            if tx.send(line).is_err() {
+                break;
+            }
         }
-        assert!(
-            node.0.try_wait().unwrap().is_none(),
-            "the node exited: {text}"
-        );
-        assert!(
-            Instant::now() < deadline,
-            "the node did not come up: {text}"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    };
+    });
+    let deadline = Instant::now() + Duration::from_secs(60);
+    let mut text = String::new();
+    loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        match rx.recv_timeout(left) {
+            Ok(line) => {
+                text.push_str(&line);
+                text.push('\n');
+                if line.contains(" on domain ") {
+                    break;
+                }
+            }
+            Err(RecvTimeoutError::Disconnected) => panic!("the node exited: {text}"),
+            Err(RecvTimeoutError::Timeout) => panic!("the node did not come up: {text}"),
+        }
+    }
     // It made memory ready for a cold decision's tables (a 35° slope's take 17.5 MB).
     let ready: f64 = text
         .lines()

@@ -46,6 +46,11 @@ fn empty_block<T, const N: usize>() -> Block<T, N> {
         .unwrap_or_else(|_| Box::new(std::array::from_fn(|_| OnceLock::new())))
 }
 
+/// A stencil to be written whole before it is read.
+fn empty_stencil() -> Box<Stencil> {
+    Box::new([[0.0; 3]; 16])
+}
+
 /// An index of `len` empty slots.
 fn empty_index<T>(len: usize) -> Index<T> {
     (0..len).map(|_| OnceLock::new()).collect()
@@ -312,7 +317,7 @@ impl TableMemory {
     pub(super) fn stencil(&self) -> Box<Stencil> {
         self.memory
             .free(&self.stencils, STENCIL_BYTES, &|| self.trim())
-            .unwrap_or_else(|| Box::new([[0.0; 3]; 16]))
+            .unwrap_or_else(empty_stencil)
     }
 
     pub(super) fn stress_block(&self) -> StressBlock {
@@ -395,7 +400,7 @@ impl TableMemory {
         }
         while ok && room() {
             for _ in 0..RESERVE_ROUND[0] {
-                ok &= m.add(&self.stencils, Box::new([[0.0; 3]; 16]));
+                ok &= m.add(&self.stencils, empty_stencil());
             }
             for _ in 0..RESERVE_ROUND[1] {
                 ok &= m.add(&self.cells, empty_block());
