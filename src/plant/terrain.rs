@@ -20,6 +20,14 @@ const SPEC_END_M: f64 = 60.0;
 /// Sampling of curved profiles, m (the appendix samples at 1 cm).
 const SAMPLE_M: f64 = 0.01;
 const TOUCH_TOL_M: f64 = 1e-9;
+/// Segments per bounding box of the ground search.
+const BOX_SEGMENTS: usize = 8;
+
+/// How far a box reaches past its vertices, m: far more than the rounding of a projected
+/// point (a few ulps of its coordinates), so no segment is ever nearer than its box.
+fn box_pad(extent: f64) -> f64 {
+    1e-9 + 1e-12 * extent
+}
 
 /// A piecewise-linear ground with soils by x.
 #[derive(Debug, Clone)]
@@ -28,6 +36,9 @@ pub struct Terrain {
     pts: Vec<Vector2<f64>>,
     /// 1 / |pts[k+1] − pts[k]|² per segment (the ground search projects onto each).
     inv_len2: Vec<f64>,
+    /// Bounds of each run of [`BOX_SEGMENTS`] segments (box b holds segments from b · BOX_SEGMENTS):
+    /// `[x_min, x_max, y_min, y_max]`, padded outward by [`box_pad`].
+    boxes: Vec<[f64; 4]>,
     /// (start_m, end_m, soil index) per segment, contiguous.
     segments: Vec<(f64, f64, usize)>,
     soils: Vec<Soil>,
@@ -360,9 +371,33 @@ impl Terrain {
             .windows(2)
             .map(|w| 1.0 / (w[1] - w[0]).norm_squared())
             .collect();
+        let segment_count = pts.len().saturating_sub(1);
+        let boxes = (0..segment_count.div_ceil(BOX_SEGMENTS))
+            .map(|b| {
+                let last = ((b + 1) * BOX_SEGMENTS).min(segment_count);
+                let run = pts.get(b * BOX_SEGMENTS..=last).unwrap_or(&[]);
+                let mut bx = [
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                ];
+                for p in run {
+                    bx = [
+                        bx[0].min(p.x),
+                        bx[1].max(p.x),
+                        bx[2].min(p.y),
+                        bx[3].max(p.y),
+                    ];
+                }
+                let pad = box_pad(bx.iter().fold(0.0, |m: f64, v| m.max(v.abs())));
+                [bx[0] - pad, bx[1] + pad, bx[2] - pad, bx[3] + pad]
+            })
+            .collect();
         Terrain {
             pts,
             inv_len2,
+            boxes,
             segments,
             soils,
             name,
@@ -442,6 +477,15 @@ impl Terrain {
         reach: f64,
         from: &mut usize,
     ) -> GroundContact {
+        let best = self.nearest_segment(centre, reach, from);
+        self.contact(centre, best)
+    }
+
+    /// The segment of the window nearest `centre` and its squared distance, the first of
+    /// equals; `(∞, usize::MAX)` when no segment answered. `from` as for
+    /// [`Terrain::closest_from`].
+    #[inline(always)]
+    fn nearest_segment(&self, centre: Vector2<f64>, reach: f64, from: &mut usize) -> (f64, usize) {
         let pts = &self.pts;
         let n = pts.len();
         let (x_lo, x_hi) = (centre.x - reach, centre.x + reach);
@@ -462,35 +506,88 @@ impl Terrain {
             lo = pts.partition_point(|p| p.x < x_lo).saturating_sub(1);
         }
         *from = lo;
-        // hi: one past the first vertex right of x + reach (x increases strictly).
-        let hi = lo
-            + pts
-                .get(lo..)
-                .map_or(0, |p| p.partition_point(|p| p.x <= x_hi));
-        let hi = (hi + 1).min(n);
-        let flat = |x: f64| {
-            let p = Vector2::new(x, self.height(x));
-            GroundContact {
-                point: p,
-                distance_m: centre.y - p.y,
-                normal: Vector2::new(0.0, 1.0),
+        // The window's segments: k ≥ lo whose first vertex is at most x + reach (x increases
+        // strictly). The nearest by squared distance, the first of equals; a box of segments
+        // farther than the best so far is skipped, since none of its segments can be nearer
+        // (or as near). Only the winner is measured again for its point, and pays for the
+        // root and its normal.
+        let segment_count = n.saturating_sub(1);
+        let gap2 = |bx: &[f64; 4]| {
+            let dx = (bx[0] - centre.x).max(centre.x - bx[1]).max(0.0);
+            let dy = (bx[2] - centre.y).max(centre.y - bx[3]).max(0.0);
+            dx * dx + dy * dy
+        };
+        // Box b's segments in the window, or None past the window's end.
+        let box_window = |b: usize| {
+            let start = (b * BOX_SEGMENTS).max(lo);
+            let end = ((b + 1) * BOX_SEGMENTS).min(segment_count);
+            match pts.get(start) {
+                Some(p) if start < end && p.x <= x_hi => Some(start..end),
+                _ => None,
             }
         };
-        // The nearest segment by squared distance (the first of equals); only the winner
-        // is measured again for its point, and pays for the root and its normal.
+        // The box under the centre first (the window's last if the centre is past it), then
+        // the window's others.
+        let first_box = lo / BOX_SEGMENTS;
+        let mut centre_box = first_box;
+        while self
+            .boxes
+            .get(centre_box)
+            .is_some_and(|bx| bx[1] < centre.x)
+            && box_window(centre_box + 1).is_some()
+        {
+            centre_box += 1;
+        }
         let mut best = (f64::INFINITY, usize::MAX);
-        if let (Some(window), Some(inv)) = (self.pts.get(lo..hi), self.inv_len2.get(lo..)) {
-            // (Segment k runs from window[k] to ends[k]. Zipped slices, not `windows(2)`:
-            // LLVM reliably makes them a counted loop; `windows` it sometimes left with the
-            // iterator's state spilled to the stack, a quarter more instructions here.)
-            let ends = window.get(1..).unwrap_or(&[]);
-            for (k, ((a, b), inv_len2)) in window.iter().zip(ends).zip(inv).enumerate() {
-                let d2 = (centre - Self::foot(*a, *b, *inv_len2, centre).0).norm_squared();
-                if d2 < best.0 {
-                    best = (d2, lo + k);
-                }
+        if let Some(segments) = box_window(centre_box) {
+            self.measure(segments, x_hi, centre, &mut best);
+        }
+        let mut b = first_box;
+        while let (Some(bx), Some(segments)) = (self.boxes.get(b), box_window(b)) {
+            if b != centre_box && gap2(bx) <= best.0 {
+                self.measure(segments, x_hi, centre, &mut best);
+            }
+            b += 1;
+        }
+        best
+    }
+
+    /// Segments `segments` whose first vertex is at most `x_hi`, measured into `best`
+    /// (squared distance and index, the first of equals).
+    #[inline(always)]
+    fn measure(
+        &self,
+        segments: std::ops::Range<usize>,
+        x_hi: f64,
+        centre: Vector2<f64>,
+        best: &mut (f64, usize),
+    ) {
+        let (start, end) = (segments.start, segments.end);
+        let (Some(starts), Some(ends), Some(inv)) = (
+            self.pts.get(start..end),
+            self.pts.get(start + 1..end + 1),
+            self.inv_len2.get(start..end),
+        ) else {
+            return;
+        };
+        // (Zipped slices, not `windows(2)`: LLVM reliably makes them a counted loop.)
+        for (j, ((&a, &b), &inv_len2)) in starts.iter().zip(ends).zip(inv).enumerate() {
+            if a.x > x_hi {
+                break;
+            }
+            let d2 = Self::distance2(a, b, inv_len2, centre);
+            let k = start + j;
+            if d2 < best.0 || (d2 == best.0 && k < best.1) {
+                *best = (d2, k);
             }
         }
+    }
+
+    /// The contact with segment `best.1` at squared distance `best.0`: its point, the signed
+    /// distance and the normal; the flat ground under the centre when no segment answered.
+    #[inline(always)]
+    fn contact(&self, centre: Vector2<f64>, best: (f64, usize)) -> GroundContact {
+        let pts = &self.pts;
         // (No segment answered: k = usize::MAX, and neither look-up below finds one.)
         let k = best.1;
         let nearest = match (pts.get(k..k.saturating_add(2)), self.inv_len2.get(k)) {
@@ -500,7 +597,6 @@ impl Terrain {
             }
             _ => None,
         };
-        // (The flat fallback, a search of its own, only when no segment answered.)
         match nearest {
             Some((d2, p, ab, interior)) if d2.is_finite() => {
                 let d = d2.sqrt();
@@ -520,8 +616,27 @@ impl Terrain {
                     normal: if below { up } else { normal },
                 }
             }
-            _ => flat(centre.x),
+            // (The flat fallback, a search of its own, only when no segment answered.)
+            _ => {
+                let p = Vector2::new(centre.x, self.height(centre.x));
+                GroundContact {
+                    point: p,
+                    distance_m: centre.y - p.y,
+                    normal: Vector2::new(0.0, 1.0),
+                }
+            }
         }
+    }
+
+    /// |centre − foot|² for the foot of [`Terrain::foot`], in its operations and their order
+    /// (so bit for bit the same), on plain numbers: the ground search's inner loop.
+    #[inline(always)]
+    fn distance2(a: Vector2<f64>, b: Vector2<f64>, inv_len2: f64, centre: Vector2<f64>) -> f64 {
+        let (abx, aby) = (b.x - a.x, b.y - a.y);
+        let u = ((centre.x - a.x) * abx + (centre.y - a.y) * aby) * inv_len2;
+        let u = u.clamp(0.0, 1.0);
+        let (dx, dy) = (centre.x - (a.x + abx * u), centre.y - (a.y + aby * u));
+        dx * dx + dy * dy
     }
 
     /// The point of segment [a, b] (1 / |b − a|² = `inv_len2`) nearest `centre`, and the
@@ -567,6 +682,25 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
+    /// The window's nearest segment and its squared distance by measuring every segment,
+    /// the first of equals.
+    fn full_scan(t: &Terrain, c: Vector2<f64>, reach: f64) -> (f64, usize) {
+        let lo = t
+            .pts
+            .partition_point(|p| p.x < c.x - reach)
+            .saturating_sub(1);
+        let hi = (lo + t.pts[lo..].partition_point(|p| p.x <= c.x + reach) + 1).min(t.pts.len());
+        let mut best = (f64::INFINITY, usize::MAX);
+        for (k, w) in t.pts[lo..hi].windows(2).enumerate() {
+            let (p, _) = Terrain::foot(w[0], w[1], 1.0 / (w[1] - w[0]).norm_squared(), c);
+            let d2 = (c - p).norm_squared();
+            if d2 < best.0 {
+                best = (d2, lo + k);
+            }
+        }
+        best
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(300))]
         /// From any starting vertex, the walked window gives what the searched one gives, bit
@@ -593,6 +727,39 @@ mod tests {
             prop_assert_eq!(walked.normal, searched.normal);
             let lo = t.pts.partition_point(|p| p.x < cx - reach).saturating_sub(1);
             prop_assert_eq!(from, lo);
+        }
+
+        /// The boxed search finds the segment that measuring every segment of the window
+        /// finds, at the same distance bit for bit: on rough ground, on ground of few heights
+        /// (many equal distances, where the first segment must win) and far from the origin.
+        #[test]
+        fn skipping_boxes_finds_the_segment_a_full_scan_finds(
+            ys in proptest::collection::vec(0usize..4, 2..120),
+            rough in proptest::collection::vec(-0.05f64..0.05, 120),
+            smooth in proptest::bool::ANY,
+            dx in 0.002f64..0.08,
+            x0 in prop_oneof![Just(0.0), Just(5.0e5)],
+            cx in -0.5f64..6.0,
+            cy in -0.2f64..0.6,
+            reach in 0.0f64..0.6,
+        ) {
+            let vertices: Vec<[f64; 2]> = ys
+                .iter()
+                .zip(&rough)
+                .enumerate()
+                .map(|(i, (&y, &r))| {
+                    let y = 0.05 * y as f64 + if smooth { 0.0 } else { r };
+                    [x0 + i as f64 * dx, y]
+                })
+                .collect();
+            let soil = Soil::builtin("dry_sand").unwrap();
+            let t = Terrain::from_parts("test", &vertices, vec![(0.0, 10.0, soil)]).unwrap();
+            let c = Vector2::new(x0 + cx, cy);
+            let mut from = 0;
+            let (d2, k) = t.nearest_segment(c, reach, &mut from);
+            let (scan_d2, scan_k) = full_scan(&t, c, reach);
+            prop_assert_eq!(k, scan_k);
+            prop_assert_eq!(d2.to_bits(), scan_d2.to_bits());
         }
     }
 }
