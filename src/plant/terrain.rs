@@ -575,7 +575,7 @@ impl Terrain {
             if a.x > x_hi {
                 break;
             }
-            let d2 = Self::distance2(a, b, inv_len2, centre);
+            let d2 = (centre - Self::foot(a, b, inv_len2, centre).0).norm_squared();
             let k = start + j;
             if d2 < best.0 || (d2 == best.0 && k < best.1) {
                 *best = (d2, k);
@@ -626,17 +626,6 @@ impl Terrain {
                 }
             }
         }
-    }
-
-    /// |centre − foot|² for the foot of [`Terrain::foot`], in its operations and their order
-    /// (so bit for bit the same), on plain numbers: the ground search's inner loop.
-    #[inline(always)]
-    fn distance2(a: Vector2<f64>, b: Vector2<f64>, inv_len2: f64, centre: Vector2<f64>) -> f64 {
-        let (abx, aby) = (b.x - a.x, b.y - a.y);
-        let u = ((centre.x - a.x) * abx + (centre.y - a.y) * aby) * inv_len2;
-        let u = u.clamp(0.0, 1.0);
-        let (dx, dy) = (centre.x - (a.x + abx * u), centre.y - (a.y + aby * u));
-        dx * dx + dy * dy
     }
 
     /// The point of segment [a, b] (1 / |b − a|² = `inv_len2`) nearest `centre`, and the
