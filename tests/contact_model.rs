@@ -214,7 +214,7 @@ fn tabulated_cells_match_the_quadrature_on_a_grid_subset() {
     compare_cells(&soils, &terrains, &[0, n / 2, n - 1]);
 }
 
-/// Every cell and candidate of the shipped grid (about a minute on two cores):
+/// Every cell and candidate of the shipped grid (4 s on two cores in release, 2026-12-17):
 /// `cargo test --release --test contact_model -- --ignored --nocapture`. Its last result is
 /// in docs/contact_model.md.
 #[test]
