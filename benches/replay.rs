@@ -8,6 +8,12 @@
 //! decoding and validating it as the replay does, without controller or plant (its real-time
 //! factor and its share of the replay's wall time).
 //!
+//! The 1-hour bag is also replayed without an output bag by the release binary (the README's
+//! row), three times, each run between two timings of one rigid-wheel force evaluation
+//! (`rigid_forces_scalar`, the unit of the other benches): its wall time in evaluations, and
+//! what that is on a machine where one evaluation takes 2.6 µs (the slower class the
+//! performance targets were set on).
+//!
 //! A folder of 8 bags (2 minutes each) is replayed by the release binary with `--jobs 1` and
 //! `--jobs 2` (whole processes, best of three): the speed-up of the folder's parallel replay.
 //!
@@ -21,6 +27,8 @@ use std::time::Instant;
 use wheel_reconfig::bag::{BagWriter, QosProfile, WriterOptions};
 use wheel_reconfig::control::ControllerParams;
 use wheel_reconfig::msgs::{Header, TerrainClass, WheelState, DEFAULT_WHEEL_NAMES};
+use wheel_reconfig::physics::contact::{rigid_forces_scalar, ContactAngles, Wheel};
+use wheel_reconfig::physics::Soil;
 use wheel_reconfig::plant::RoverConfig;
 use wheel_reconfig::replay::run::{replay, ReplayOptions, Topics};
 use wheel_reconfig::replay::ReplayConfig;
@@ -183,6 +191,55 @@ fn folder_wall(folder: &Path, jobs: usize) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Seconds of one `rigid_forces_scalar` (dry sand, r 0.15 m, b 0.2 m), median of 7 × 20,000.
+fn evaluation_s() -> f64 {
+    let soil = Soil::builtin("dry_sand").expect("soil");
+    let wheel = Wheel::new(0.15, 0.2).expect("wheel");
+    let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
+    let mut t: Vec<f64> = (0..7)
+        .map(|_| {
+            let s = Instant::now();
+            for _ in 0..20_000 {
+                std::hint::black_box(rigid_forces_scalar(
+                    &soil,
+                    &wheel,
+                    std::hint::black_box(angles),
+                    0.05,
+                ));
+            }
+            s.elapsed().as_secs_f64() / 20_000.0
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    t[3]
+}
+
+/// `replay BAG` by the release binary, no output bag, three runs each between two baselines.
+fn no_output_replay(bag: &Path, simulated_s: f64) {
+    let exe = env!("CARGO_BIN_EXE_wheel-reconfig");
+    for _ in 0..3 {
+        let before = evaluation_s();
+        let start = Instant::now();
+        let o = std::process::Command::new(exe)
+            .arg("replay")
+            .arg(bag)
+            .output()
+            .expect("replay");
+        let wall = start.elapsed().as_secs_f64();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let base = 0.5 * (before + evaluation_s());
+        let evaluations = wall / base;
+        println!(
+            "replay {} without an output bag: {wall:.2} s ({:.0}x real time) = {evaluations:.0} \
+             evaluations (baseline {:.3} µs); at 2.6 µs per evaluation: {:.0}x",
+            bag.display(),
+            simulated_s / wall,
+            base * 1e6,
+            simulated_s / (evaluations * 2.6e-6)
+        );
+    }
+}
+
 /// 8 bags of 2 minutes in one folder, replayed on 1 and on 2 cores.
 fn folder_speedup(dir: &Path) {
     let folder = dir.join("folder8");
@@ -243,6 +300,9 @@ fn main() {
             100.0 * io_s / replay_s
         );
         results.push((min, r));
+    }
+    if !quick {
+        no_output_replay(&dir.join("bench_60min.mcap"), 3600.0);
     }
     let base = &results[0].1;
     let half = spawn(
