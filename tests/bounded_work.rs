@@ -3,14 +3,28 @@
 //! instead of blocking; the ground lasts as long as a run. Every command here runs under a
 //! time limit so that a regression fails instead of hanging.
 
+mod common;
+
+use std::io::Read;
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 use wheel_reconfig::bag::{BagWriter, QosProfile, WriterOptions};
 use wheel_reconfig::msgs::{Header, TerrainClass};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const BIN: &str = env!("CARGO_BIN_EXE_wheel-reconfig");
+
+/// Reads `pipe` to its end on a thread of its own.
+fn drain<R: Read + Send + 'static>(pipe: Option<R>) -> std::thread::JoinHandle<Vec<u8>> {
+    std::thread::spawn(move || {
+        let mut bytes = Vec::new();
+        if let Some(mut p) = pipe {
+            let _ = p.read_to_end(&mut bytes);
+        }
+        bytes
+    })
+}
 
 /// Runs a command; kills it and fails after `limit_s`.
 fn run(args: &[&str], limit_s: u64) -> Output {
@@ -21,16 +35,19 @@ fn run(args: &[&str], limit_s: u64) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let end = Instant::now() + Duration::from_secs(limit_s);
-    while child.try_wait().unwrap().is_none() {
-        if Instant::now() > end {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("{args:?} did not finish within {limit_s} s");
-        }
-        std::thread::sleep(Duration::from_millis(20));
+    // Both pipes drained while it runs, so a chatty command cannot block on a full pipe.
+    let stdout = drain(child.stdout.take());
+    let stderr = drain(child.stderr.take());
+    let Some(status) = common::peer::wait_exit(&mut child, Duration::from_secs(limit_s)) else {
+        let _ = child.kill();
+        let _ = child.wait();
+        panic!("{args:?} did not finish within {limit_s} s");
+    };
+    Output {
+        status,
+        stdout: stdout.join().unwrap(),
+        stderr: stderr.join().unwrap(),
     }
-    child.wait_with_output().unwrap()
 }
 
 fn refused(args: &[&str], names: &[&str]) {

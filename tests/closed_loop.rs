@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Condvar, Mutex};
 use std::time::{Duration, Instant};
 
 use serde_json::Value;
@@ -67,14 +67,8 @@ fn signal(p: &Proc, sig: &str) {
 }
 
 fn wait_exit(p: &mut Proc, timeout: Duration) -> std::process::ExitStatus {
-    let end = Instant::now() + timeout;
-    while Instant::now() < end {
-        if let Some(s) = p.0.try_wait().unwrap() {
-            return s;
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    panic!("process {} did not exit within {timeout:?}", p.0.id());
+    common::peer::wait_exit(&mut p.0, timeout)
+        .unwrap_or_else(|| panic!("process {} did not exit within {timeout:?}", p.0.id()))
 }
 
 /// Waits until the log file has a line containing `needle` (a process's start-up summary
@@ -98,7 +92,8 @@ fn wait_for_line(log: &Path, needle: &str, timeout: Duration) {
 /// A `wheel_state` reader of the test's own on the domain (real DDS, as the node's and the
 /// recorder's): the header stamps it has seen.
 struct Observer {
-    seen: Arc<Mutex<Vec<u64>>>,
+    /// Stamps seen, and the condition the reader thread signals with each.
+    seen: Arc<(Mutex<Vec<u64>>, Condvar)>,
     stop: Arc<AtomicBool>,
     thread: Option<std::thread::JoinHandle<()>>,
 }
@@ -106,7 +101,7 @@ struct Observer {
 impl Observer {
     fn start(domain: u16) -> Observer {
         use wheel_reconfig::ros::{dds, interface};
-        let seen = Arc::new(Mutex::new(Vec::new()));
+        let seen = Arc::new((Mutex::new(Vec::new()), Condvar::new()));
         let stop = Arc::new(AtomicBool::new(false));
         let (s, st) = (seen.clone(), stop.clone());
         let (ready_tx, ready_rx) = std::sync::mpsc::channel();
@@ -125,7 +120,8 @@ impl Observer {
                     tokio::select! {
                         r = dds::next(&sub) => if let Ok((m, _)) = r {
                             let t = m.header.stamp;
-                            s.lock().unwrap().push(t.sec as u64 * 1_000_000_000 + u64::from(t.nanosec));
+                            s.0.lock().unwrap().push(t.sec as u64 * 1_000_000_000 + u64::from(t.nanosec));
+                            s.1.notify_all();
                         },
                         _ = poll.tick() => {}
                     }
@@ -142,14 +138,13 @@ impl Observer {
 
     /// Waits until a sample stamped `stamp_ns` has been seen.
     fn wait_for_stamp(&self, stamp_ns: u64, timeout: Duration) {
-        let end = Instant::now() + timeout;
-        while Instant::now() < end {
-            if self.seen.lock().unwrap().contains(&stamp_ns) {
-                return;
-            }
-            std::thread::sleep(Duration::from_millis(20));
+        let (seen, arrived) = &*self.seen;
+        let (seen, wait) = arrived
+            .wait_timeout_while(seen.lock().unwrap(), timeout, |s| !s.contains(&stamp_ns))
+            .unwrap();
+        if !wait.timed_out() {
+            return;
         }
-        let seen = self.seen.lock().unwrap();
         panic!(
             "the last wheel_state (stamp {stamp_ns} ns) not seen within {timeout:?}; {} seen, last {:?}",
             seen.len(),

@@ -9,7 +9,7 @@ use common::peer::{require_cyclonedds, Proc};
 
 use std::path::Path;
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use serde_json::Value;
 use wheel_reconfig::physics::contact::rigid_equilibrium;
@@ -85,17 +85,6 @@ fn sigterm(p: &Proc) {
         .status()
         .unwrap();
     assert!(ok.success());
-}
-
-fn wait_exit(p: &mut Proc, timeout: Duration) -> Option<std::process::ExitStatus> {
-    let end = Instant::now() + timeout;
-    while Instant::now() < end {
-        if let Ok(Some(s)) = p.0.try_wait() {
-            return Some(s);
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    None
 }
 
 /// Thesis motor law (4.27) solved for duty, independently of `Motor::duty_for`.
@@ -184,7 +173,8 @@ fn cyclone_peer_drives_the_node_and_gets_table_values() {
         out["zero_pwm_on_term"].as_bool().unwrap(),
         "no zero PWM after SIGTERM:\n{log}"
     );
-    let status = wait_exit(&mut node, Duration::from_secs(10)).expect("node exits after SIGTERM");
+    let status = common::peer::wait_exit(&mut node.0, Duration::from_secs(10))
+        .expect("node exits after SIGTERM");
     assert!(status.success(), "{status:?}\n{}", node.log());
 }
 

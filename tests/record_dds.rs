@@ -131,14 +131,8 @@ fn record_all_stores_payloads_as_sent_with_the_publishers_qos() {
         .status()
         .unwrap()
         .success());
-    let end = Instant::now() + Duration::from_secs(20);
-    let status = loop {
-        if let Some(s) = rec.0.try_wait().unwrap() {
-            break s;
-        }
-        assert!(Instant::now() < end, "record did not stop");
-        std::thread::sleep(Duration::from_millis(50));
-    };
+    let status = common::peer::wait_exit(&mut rec.0, Duration::from_secs(20))
+        .expect("record did not stop within 20 s of SIGINT");
     assert!(
         status.success(),
         "{}",

@@ -69,6 +69,16 @@ pub fn require_cyclonedds() {
     );
 }
 
+/// Waits for `child` to exit, for at most `timeout`: woken by the exit itself (SIGCHLD,
+/// through `wait-timeout`), not by polling. `None` when it is still running.
+pub fn wait_exit(
+    child: &mut std::process::Child,
+    timeout: Duration,
+) -> Option<std::process::ExitStatus> {
+    use wait_timeout::ChildExt;
+    child.wait_timeout(timeout).ok().flatten()
+}
+
 /// A child process (and its log file) killed on drop: the tests never leave one behind.
 pub struct Proc(pub std::process::Child, pub std::path::PathBuf);
 
