@@ -557,6 +557,74 @@ fn writer_output_is_deterministic_and_atomic() {
     assert_eq!(left, vec![a.clone()], "only the finished bag remains");
 }
 
+/// The same calls on a [`bag::BackgroundWriter`] (the writer on its own thread, fed in
+/// batches) and on a [`BagWriter`] give the same bytes, over several batches (by count and
+/// by size) and small chunks; dropped unfinished, it leaves nothing behind.
+#[test]
+fn background_writer_writes_the_bytes_of_a_plain_writer() {
+    let (d1, d2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let (a, b) = (d1.path().join("w.mcap"), d2.path().join("w.mcap"));
+    let open = |p: &Path| {
+        let mut w = BagWriter::create(p, small_chunks()).unwrap();
+        let ws = w
+            .add_topic_for::<WheelState>("/wheel_state", &[QosProfile::reliable(10)])
+            .unwrap();
+        let clock = w.add_topic_for::<Clock>("/clock", &[]).unwrap();
+        (w, ws, clock)
+    };
+    let state = |i: u64| WheelState {
+        header: header(i),
+        name: names(),
+        radius_m: vec![0.1 + (i % 7) as f64 * 1e-3; 6],
+        width_m: vec![0.08; 6],
+        angular_velocity_rad_s: vec![i as f64; (i % 5) as usize],
+        ..WheelState::default()
+    };
+    // A payload over a batch's byte budget on its own.
+    let big: Vec<u8> = (0..300_000u32).map(|k| (k % 251) as u8).collect();
+    let (mut plain, ws, clock) = open(&a);
+    let (w, ws_b, clock_b) = open(&b);
+    let mut bg = bag::BackgroundWriter::start(w).unwrap();
+    for i in 0..5000u64 {
+        let t = 1_000 + i * 1_000_000;
+        plain.write(ws, t, &state(i)).unwrap();
+        bg.write(ws_b, t, &state(i)).unwrap();
+        if i % 1000 == 0 {
+            let mut raw = vec![0, 1, 0, 0];
+            raw.extend_from_slice(&big[..(i as usize / 10).max(8)]);
+            plain.write_raw_published(clock, t, t - 1, &raw).unwrap();
+            bg.write_raw_published(clock_b, t, t - 1, &raw).unwrap();
+        }
+    }
+    plain.write_raw(clock, 9_000_000_000, &big).unwrap();
+    bg.write_raw_published(clock_b, 9_000_000_000, 9_000_000_000, &big)
+        .unwrap();
+    plain.finish().unwrap();
+    assert_eq!(bg.finish().unwrap(), b);
+    let (x, y) = (std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    let first = x.iter().zip(&y).position(|(p, q)| p != q);
+    assert!(
+        x == y,
+        "bytes differ (first at {first:?}; {} and {} bytes)",
+        x.len(),
+        y.len()
+    );
+    assert_eq!(read_all(&b), Ok(5006));
+
+    let c = d1.path().join("c.mcap");
+    {
+        let (w, ws, _) = open(&c);
+        let mut bg = bag::BackgroundWriter::start(w).unwrap();
+        bg.write(ws, 1, &state(1)).unwrap();
+    }
+    assert!(!c.exists());
+    assert_eq!(
+        std::fs::read_dir(d1.path()).unwrap().count(),
+        1,
+        "only w.mcap remains"
+    );
+}
+
 fn read_all(path: &Path) -> Result<usize, String> {
     let mut r = BagReader::open(path).map_err(|e| e.to_string())?;
     let mut n = 0;

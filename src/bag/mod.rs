@@ -5,6 +5,7 @@
 //! deterministic output), [`info`] (what `wheel-reconfig bag info` prints) and
 //! [`recover::recover`] (a valid bag from a truncated one).
 
+mod background;
 mod file_compression;
 mod info;
 pub mod metadata;
@@ -15,6 +16,7 @@ mod split;
 mod sqlite;
 mod writer;
 
+pub use background::{BackgroundWriter, Job};
 pub use info::{info, BagInfo, FileInfo, TopicInfo};
 pub use qos::{QosDuration, QosProfile, QosSummary};
 pub use reader::{BagMessage, BagReader, ChannelInfo};

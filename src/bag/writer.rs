@@ -43,7 +43,7 @@ impl Default for WriterOptions {
 
 /// A topic registered with [`BagWriter::add_topic`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub struct TopicId(u16);
+pub struct TopicId(pub(crate) u16);
 
 struct Topic {
     name: String,
@@ -117,6 +117,11 @@ impl BagWriter {
             folder: None,
             scratch: Vec::new(),
         })
+    }
+
+    /// The bag's final path (where [`BagWriter::finish`] puts it).
+    pub fn path(&self) -> &Path {
+        &self.path
     }
 
     /// Starts a rosbag2 bag folder `dir` (created; it must not exist or be empty): one file

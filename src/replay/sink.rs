@@ -11,7 +11,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use super::output::{Emit, Output};
-use crate::bag::{BagWriter, ChannelInfo, QosProfile, TopicId, WriterOptions};
+use crate::bag::{
+    BackgroundWriter, BagWriter, ChannelInfo, Job, QosProfile, TopicId, WriterOptions,
+};
 use crate::error::{Error, Result};
 use crate::msgs::visualization::{MarkerArray, TFMessage};
 use crate::msgs::{PlantState, PwmSetpoint, WheelReconfig, WheelState};
@@ -26,14 +28,31 @@ pub(super) const SIM_TOPICS: [&str; 4] = [
     "plant_state",
 ];
 
-/// The output bag: pass-through channels and the simulated topics.
+/// The output bag: pass-through channels and the simulated topics, written on a thread of
+/// their own ([`BackgroundWriter`]), which also draws the pictures.
 pub(super) struct Sink {
-    writer: Option<BagWriter>,
+    writer: Option<BackgroundWriter<Pictures>>,
     pass: BTreeMap<String, TopicId>,
     sim: Option<[TopicId; 4]>,
-    /// `markers` and `tf`, with the scene that draws them.
-    viz: Option<([TopicId; 2], Scene)>,
+    /// Whether `markers` and `tf` are drawn from each plant state.
+    viz: bool,
     written: u64,
+}
+
+/// `markers` and `tf` with the scene that draws them from each plant state, on the writer's
+/// thread.
+struct Pictures(Option<([TopicId; 2], Scene)>);
+
+impl Job for Pictures {
+    type Item = (u64, PlantState);
+    fn run(&mut self, (t, state): (u64, PlantState), w: &mut BagWriter) -> Result<()> {
+        if let Some((ids, scene)) = self.0.as_mut() {
+            let (markers, tf) = scene.frame(&state, t);
+            w.write(ids[0], t, &markers)?;
+            w.write(ids[1], t, &tf)?;
+        }
+        Ok(())
+    }
 }
 
 impl Sink {
@@ -51,14 +70,21 @@ impl Sink {
             writer: None,
             pass: BTreeMap::new(),
             sim: None,
-            viz: None,
+            viz: false,
             written: 0,
         };
         let Some(out) = out else {
             return Ok(sink);
         };
         let sim_topics = SIM_TOPICS.map(|t| format!("{prefix}/{t}"));
-        let mut w = BagWriter::create(out, WriterOptions::default())?;
+        // Chunks close by size only: a replay's output is made again by replaying, so it
+        // needs no recorder's loss bound, and each chunk costs a fresh zstd context.
+        let options = WriterOptions {
+            chunk_duration_ns: None,
+            ..WriterOptions::default()
+        };
+        let mut w = BagWriter::create(out, options)?;
+        let mut pictures = Pictures(None);
         for c in channels {
             if sim_topics.contains(&c.topic) {
                 return Err(prefix_taken(&c.topic));
@@ -94,15 +120,16 @@ impl Sink {
             {
                 return Err(prefix_taken(&c.topic));
             }
-            sink.viz = Some((
+            pictures.0 = Some((
                 [
                     w.add_topic_for::<MarkerArray>(&markers, &reliable)?,
                     w.add_topic_for::<TFMessage>(&tf, &reliable)?,
                 ],
                 Scene::new(links, SceneConfig::default()),
             ));
+            sink.viz = true;
         }
-        sink.writer = Some(w);
+        sink.writer = Some(BackgroundWriter::start_with(w, pictures)?);
         Ok(sink)
     }
 
@@ -142,10 +169,8 @@ impl Emit for Sink {
             Output::PwmSetpoint(m) => w.write(ids[2], t, m)?,
             Output::PlantState(m) => {
                 w.write(ids[3], t, m)?;
-                if let Some((v, scene)) = self.viz.as_mut() {
-                    let (markers, tf) = scene.frame(m, t);
-                    w.write(v[0], t, &markers)?;
-                    w.write(v[1], t, &tf)?;
+                if self.viz {
+                    w.send_item((t, m.clone()))?;
                     self.written += 2;
                 }
             }
