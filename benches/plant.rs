@@ -8,10 +8,11 @@
 //! the quadrature one node at a time (`rigid_forces_scalar`); the ratio to the vectorised
 //! evaluation the plant itself calls (`rigid_forces`, about half as long) is printed beside.
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
-use wheel_reconfig::physics::contact::{self, ContactAngles, Wheel};
 use wheel_reconfig::physics::{ContactModel, Soil};
 use wheel_reconfig::plant::{run, Drive, Plant, RoverConfig, Setup, Start, Terrain};
 
@@ -27,19 +28,6 @@ fn plant(terrain: &str, start: Start, dt: f64, model: ContactModel) -> Plant {
         ..Setup::default()
     };
     Plant::with_contact(RoverConfig::builtin().expect("config"), t, setup, model).expect("plant")
-}
-
-/// One evaluation of the fixed unit (`scalar`) or of the vectorised quadrature.
-fn baseline(scalar: bool) -> impl FnMut() -> f64 {
-    let soil = Soil::builtin("dry_sand").expect("soil");
-    let wheel = Wheel::new(0.15, 0.2).expect("wheel");
-    let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
-    let f = if scalar {
-        contact::rigid_forces_scalar
-    } else {
-        contact::rigid_forces
-    };
-    move || f(&soil, &wheel, black_box(angles), 0.05).vertical_n
 }
 
 /// Median over `reps` of `f`'s time, s.
@@ -60,9 +48,9 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10)
         .measurement_time(Duration::from_secs(3))
         .warm_up_time(Duration::from_millis(500));
-    let mut base = baseline(true);
+    let mut base = common::unit(true);
     g.bench_function("baseline_one_rigid_force_evaluation", |b| b.iter(&mut base));
-    let mut vectorised = baseline(false);
+    let mut vectorised = common::unit(false);
     g.bench_function("one_vectorised_rigid_force_evaluation", |b| {
         b.iter(&mut vectorised)
     });
@@ -90,7 +78,7 @@ fn bench(c: &mut Criterion) {
     // Same-run ratios: each repetition times the baseline right before the steps, and the
     // median of the per-repetition ratios is reported (robust to a machine whose load
     // changes between the two).
-    let (mut base, mut vectorised) = (baseline(true), baseline(false));
+    let (mut base, mut vectorised) = (common::unit(true), common::unit(false));
     let n_base = 5_000;
     for (terrain, start) in cases {
         for model in [ContactModel::Exact, ContactModel::Tabulated] {

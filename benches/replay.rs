@@ -20,6 +20,8 @@
 //! `cargo bench --bench replay` (`-- --quick`: the 10-minute bag only; `-- --minutes N`: also
 //! an N-minute bag; `-- --folder-only`: only the folder speed-up).
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
@@ -27,8 +29,6 @@ use std::time::Instant;
 use wheel_reconfig::bag::{BagWriter, QosProfile, WriterOptions};
 use wheel_reconfig::control::ControllerParams;
 use wheel_reconfig::msgs::{Header, TerrainClass, WheelState, DEFAULT_WHEEL_NAMES};
-use wheel_reconfig::physics::contact::{rigid_forces_scalar, ContactAngles, Wheel};
-use wheel_reconfig::physics::Soil;
 use wheel_reconfig::plant::RoverConfig;
 use wheel_reconfig::replay::run::{replay, ReplayOptions, Topics};
 use wheel_reconfig::replay::ReplayConfig;
@@ -191,34 +191,11 @@ fn folder_wall(folder: &Path, jobs: usize) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// Seconds of one `rigid_forces_scalar` (dry sand, r 0.15 m, b 0.2 m), median of 7 × 20,000.
-fn evaluation_s() -> f64 {
-    let soil = Soil::builtin("dry_sand").expect("soil");
-    let wheel = Wheel::new(0.15, 0.2).expect("wheel");
-    let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
-    let mut t: Vec<f64> = (0..7)
-        .map(|_| {
-            let s = Instant::now();
-            for _ in 0..20_000 {
-                std::hint::black_box(rigid_forces_scalar(
-                    &soil,
-                    &wheel,
-                    std::hint::black_box(angles),
-                    0.05,
-                ));
-            }
-            s.elapsed().as_secs_f64() / 20_000.0
-        })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    t[3]
-}
-
 /// `replay BAG` by the release binary, no output bag, three runs each between two baselines.
 fn no_output_replay(bag: &Path, simulated_s: f64) {
     let exe = env!("CARGO_BIN_EXE_wheel-reconfig");
     for _ in 0..3 {
-        let before = evaluation_s();
+        let before = common::unit_s(7, 20_000);
         let start = Instant::now();
         let o = std::process::Command::new(exe)
             .arg("replay")
@@ -227,7 +204,7 @@ fn no_output_replay(bag: &Path, simulated_s: f64) {
             .expect("replay");
         let wall = start.elapsed().as_secs_f64();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let base = 0.5 * (before + evaluation_s());
+        let base = 0.5 * (before + common::unit_s(7, 20_000));
         let evaluations = wall / base;
         println!(
             "replay {} without an output bag: {wall:.2} s ({:.0}x real time) = {evaluations:.0} \

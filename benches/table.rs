@@ -12,11 +12,12 @@
 //! the tables' memory ready as the node does at start and times the process's first cold
 //! decision, so every figure after it is the node's.
 
+mod common;
+
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::path::Path;
 use std::time::{Duration, Instant};
 use wheel_reconfig::cli::table::simulator_by_name;
-use wheel_reconfig::physics::contact::{rigid_forces_scalar, ContactAngles, Wheel};
 use wheel_reconfig::physics::Soil;
 use wheel_reconfig::table::{build, candidates, Grid, OnDemand, Query, Table, TerrainKind};
 
@@ -50,16 +51,7 @@ fn benches(c: &mut Criterion) {
 
     let cands = candidates(&grid, sim.as_ref()).expect("candidates");
     let soil = Soil::builtin("dry_sand").expect("soil");
-    let wheel = Wheel::new(0.15, 0.2).expect("wheel");
-    let angles = ContactAngles::from_entry(&soil, 0.3, 0.05);
-    let baseline = || {
-        let n = 20_000;
-        let s = Instant::now();
-        for _ in 0..n {
-            black_box(rigid_forces_scalar(&soil, &wheel, black_box(angles), 0.05));
-        }
-        s.elapsed().as_secs_f64() / n as f64
-    };
+    let baseline = || common::unit_s(1, 20_000);
 
     // As the node starts: the contact tables' memory made ready, then the first decision of
     // the process on a soil never seen (the 35° slope: the most table memory).
@@ -82,9 +74,8 @@ fn benches(c: &mut Criterion) {
     let first_s = s.elapsed().as_secs_f64();
     let mut g = c.benchmark_group("slow");
     g.sample_size(10).measurement_time(Duration::from_secs(5));
-    g.bench_function("baseline_one_rigid_force_evaluation", |b| {
-        b.iter(|| rigid_forces_scalar(&soil, &wheel, black_box(angles), 0.05))
-    });
+    let mut unit = common::unit(true);
+    g.bench_function("baseline_one_rigid_force_evaluation", |b| b.iter(&mut unit));
     // The headline case (a slope between grid points), a bump at the grid's largest
     // obstacle, a descent (outside the grid) and a slope beyond the rover's reach (every
     // candidate slides back or tips over: the widest sweep of slip the tables see).
