@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use serde_json::Value;
 use wheel_reconfig::bag::BagReader;
@@ -20,7 +20,9 @@ mod common;
 
 use common::domain::domain;
 
-struct Proc(Child);
+/// A child killed on drop, its stderr copied into its log file by a thread that signals
+/// each line.
+struct Proc(Child, common::peer::StderrLog);
 
 impl Drop for Proc {
     fn drop(&mut self) {
@@ -51,11 +53,13 @@ fn spawn_logging(
         .env("ROS_DOMAIN_ID", domain.to_string())
         .env_remove("RUST_LOG")
         .stdout(out)
-        .stderr(std::fs::File::create(log).unwrap());
+        .stderr(Stdio::piped());
     if let Some(v) = rust_log {
         cmd.env("RUST_LOG", v);
     }
-    Proc(cmd.spawn().unwrap())
+    let mut child = cmd.spawn().unwrap();
+    let log = common::peer::StderrLog::tee(&mut child, log);
+    Proc(child, log)
 }
 
 fn signal(p: &Proc, sig: &str) {
@@ -66,27 +70,22 @@ fn signal(p: &Proc, sig: &str) {
         .success());
 }
 
+/// Waits for the process to exit and its log file to be complete.
 fn wait_exit(p: &mut Proc, timeout: Duration) -> std::process::ExitStatus {
-    common::peer::wait_exit(&mut p.0, timeout)
-        .unwrap_or_else(|| panic!("process {} did not exit within {timeout:?}", p.0.id()))
+    let st = common::peer::wait_exit(&mut p.0, timeout)
+        .unwrap_or_else(|| panic!("process {} did not exit within {timeout:?}", p.0.id()));
+    assert!(
+        p.1.wait_closed(Duration::from_secs(10)),
+        "process {} exited but its stderr stayed open",
+        p.0.id()
+    );
+    st
 }
 
-/// Waits until the log file has a line containing `needle` (a process's start-up summary
-/// is logged once its DDS endpoints exist).
-fn wait_for_line(log: &Path, needle: &str, timeout: Duration) {
-    let end = Instant::now() + timeout;
-    while Instant::now() < end {
-        let text = std::fs::read_to_string(log).unwrap_or_default();
-        if text.lines().any(|l| l.contains(needle)) {
-            return;
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    panic!(
-        "no line with '{needle}' in {} within {timeout:?}:\n{}",
-        log.display(),
-        std::fs::read_to_string(log).unwrap_or_default()
-    );
+/// Waits until the process has logged a line containing `needle` (a process's start-up
+/// summary is logged once its DDS endpoints exist): woken by each line, no polling.
+fn wait_for_line(p: &Proc, needle: &str, timeout: Duration) {
+    p.1.wait_for(needle, timeout)
 }
 
 /// A `wheel_state` reader of the test's own on the domain (real DDS, as the node's and the
@@ -220,16 +219,8 @@ fn node_and_plant_reconfigure_on_terrain_changes_not_on_flicker() {
     );
     // Node and recorder have their readers before the plant publishes; the rest is DDS
     // discovery, which every input (repeated at ≥ 1 Hz) and the latched command tolerate.
-    wait_for_line(
-        &dir.path().join("node.log"),
-        "on domain",
-        Duration::from_secs(20),
-    );
-    wait_for_line(
-        &dir.path().join("record.log"),
-        "recording",
-        Duration::from_secs(20),
-    );
+    wait_for_line(&node, "on domain", Duration::from_secs(20));
+    wait_for_line(&rec, "recording", Duration::from_secs(20));
     let observer = Observer::start(d);
     // 130 s of plant time at 10× real time; terrain at 1 Hz plant time = 10 Hz wall.
     let plant_json = dir.path().join("plant.json");
@@ -419,11 +410,7 @@ fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
         &dir.path().join("record.log"),
         Some(&dir.path().join("record.json")),
     );
-    wait_for_line(
-        &dir.path().join("record.log"),
-        "recording",
-        Duration::from_secs(20),
-    );
+    wait_for_line(&rec, "recording", Duration::from_secs(20));
     let plant_json = dir.path().join("plant.json");
     let mut plant = spawn(
         &s(&[
@@ -442,11 +429,7 @@ fn plant_and_record_stop_cleanly_on_sigterm_in_a_namespace() {
         Some(&plant_json),
     );
     // Three seconds of plant time (status every 0.5 s), then SIGTERM.
-    wait_for_line(
-        &dir.path().join("plant.log"),
-        "plant t=3.",
-        Duration::from_secs(30),
-    );
+    wait_for_line(&plant, "plant t=3.", Duration::from_secs(30));
     signal(&plant, "-TERM");
     let st = wait_exit(&mut plant, Duration::from_secs(20));
     let log = std::fs::read_to_string(dir.path().join("plant.log")).unwrap();
@@ -650,7 +633,7 @@ fn strip_run(node_extra: &[&str], plant_extra: &[&str]) -> Vec<String> {
     } else {
         "waiting for /clock"
     };
-    wait_for_line(&node_log, ready, Duration::from_secs(20));
+    wait_for_line(&node, ready, Duration::from_secs(20));
     let mut pargs = s(&[
         "plant",
         "--course",

@@ -7,7 +7,7 @@ mod common;
 
 use std::path::Path;
 use std::process::Command;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use common::peer::{require_cyclonedds, run_python_peer, Proc};
 use serde_json::Value;
@@ -42,24 +42,6 @@ fn write_probe_package(dir: &Path) {
     )
     .unwrap();
     std::fs::write(msg.join("Inner.msg"), "int32 a\nfloat32[3] b # fixed\n").unwrap();
-}
-
-fn wait_for_line(log: &Path, needle: &str, timeout: Duration) {
-    let end = Instant::now() + timeout;
-    while Instant::now() < end {
-        if std::fs::read_to_string(log)
-            .unwrap_or_default()
-            .contains(needle)
-        {
-            return;
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    panic!(
-        "no '{needle}' in {} within {timeout:?}:\n{}",
-        log.display(),
-        std::fs::read_to_string(log).unwrap_or_default()
-    );
 }
 
 /// The one profile of a topic's `offered_qos_profiles` YAML.
@@ -110,11 +92,13 @@ fn record_all_stores_payloads_as_sent_with_the_publishers_qos() {
         .env("ROS_DOMAIN_ID", dom.id.to_string())
         .env("RUST_LOG", "info,rustdds=off")
         .stdout(std::fs::File::create(dir.path().join("record.json")).unwrap())
-        .stderr(std::fs::File::create(&log).unwrap())
+        .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
     let mut rec = Proc(rec, log.clone());
-    wait_for_line(&log, "recording", Duration::from_secs(20));
+    // (Woken by each line the recorder logs, not by polling its file.)
+    let rec_log = common::peer::StderrLog::tee(&mut rec.0, &log);
+    rec_log.wait_for("recording", Duration::from_secs(20));
     let dom_s = dom.id.to_string();
     let peer = run_python_peer(
         "record_peer.py",
@@ -133,6 +117,10 @@ fn record_all_stores_payloads_as_sent_with_the_publishers_qos() {
         .success());
     let status = common::peer::wait_exit(&mut rec.0, Duration::from_secs(20))
         .expect("record did not stop within 20 s of SIGINT");
+    assert!(
+        rec_log.wait_closed(Duration::from_secs(10)),
+        "record's stderr stayed open"
+    );
     assert!(
         status.success(),
         "{}",

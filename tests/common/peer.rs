@@ -88,3 +88,86 @@ impl Drop for Proc {
         let _ = self.0.wait();
     }
 }
+
+/// A child's stderr copied line by line into a log file by a thread of its own, which
+/// signals each line: a test waits for a line without polling the file. The file is
+/// complete once the child has closed its stderr (it has exited).
+#[allow(dead_code)]
+pub struct StderrLog {
+    path: std::path::PathBuf,
+    /// Everything read so far, whether the stream has ended, and the signal of each line.
+    seen: std::sync::Arc<(std::sync::Mutex<(String, bool)>, std::sync::Condvar)>,
+}
+
+#[allow(dead_code)]
+impl StderrLog {
+    /// Takes `child`'s piped stderr (`Stdio::piped()`) and copies it into `path`.
+    pub fn tee(child: &mut std::process::Child, path: &Path) -> StderrLog {
+        use std::io::Write;
+        let stderr = child
+            .stderr
+            .take()
+            .expect("the child's stderr must be piped");
+        let mut file = std::fs::File::create(path).unwrap();
+        let seen = std::sync::Arc::new((
+            std::sync::Mutex::new((String::new(), false)),
+            std::sync::Condvar::new(),
+        ));
+        let shared = seen.clone();
+        std::thread::spawn(move || {
+            let mut reader = BufReader::new(stderr);
+            let mut line = String::new();
+            loop {
+                line.clear();
+                let n = reader.read_line(&mut line).unwrap_or(0);
+                if n > 0 {
+                    let _ = file.write_all(line.as_bytes());
+                }
+                let (lock, cv) = &*shared;
+                let mut s = lock.lock().unwrap();
+                s.0.push_str(&line);
+                s.1 = n == 0;
+                cv.notify_all();
+                if n == 0 {
+                    break;
+                }
+            }
+        });
+        StderrLog {
+            path: path.to_path_buf(),
+            seen,
+        }
+    }
+
+    /// Waits until a line contains `needle`; panics with the log after `timeout` or when the
+    /// stream ends without it.
+    pub fn wait_for(&self, needle: &str, timeout: Duration) {
+        let end = Instant::now() + timeout;
+        let (lock, cv) = &*self.seen;
+        let mut s = lock.lock().unwrap();
+        loop {
+            if s.0.lines().any(|l| l.contains(needle)) {
+                return;
+            }
+            let left = end.saturating_duration_since(Instant::now());
+            if s.1 || left.is_zero() {
+                panic!(
+                    "no line with '{needle}' in {} within {timeout:?}{}:\n{}",
+                    self.path.display(),
+                    if s.1 { " (the stream ended)" } else { "" },
+                    s.0
+                );
+            }
+            s = cv.wait_timeout(s, left).unwrap().0;
+        }
+    }
+
+    /// Waits until the child has closed its stderr (it has exited) and every line is in
+    /// the file; false after `timeout`.
+    pub fn wait_closed(&self, timeout: Duration) -> bool {
+        let (lock, cv) = &*self.seen;
+        let s = lock.lock().unwrap();
+        let (s, _) = cv.wait_timeout_while(s, timeout, |s| !s.1).unwrap();
+        s.1
+    }
+}
