@@ -12,9 +12,9 @@ use std::sync::mpsc::{self, Receiver, SyncSender};
 use std::thread::JoinHandle;
 
 use super::bag_error;
-use super::writer::{BagWriter, TopicId};
+use super::writer::{encode_error, BagWriter, TopicId};
 use crate::error::{Error, Result};
-use crate::msgs::{encode_payload_into, RosMessage};
+use crate::msgs::{encode_payload_append, RosMessage};
 
 /// Payload bytes, and records, a batch collects before it is handed to the thread.
 const BATCH_BYTES: usize = 256 * 1024;
@@ -79,7 +79,6 @@ pub struct BackgroundWriter<J: Job = ()> {
     to_writer: Option<SyncSender<ToWriter<J::Item>>>,
     spent: Receiver<Batch<J::Item>>,
     thread: Option<JoinHandle<Result<Option<PathBuf>>>>,
-    scratch: Vec<u8>,
 }
 
 impl BackgroundWriter<()> {
@@ -105,7 +104,6 @@ impl<J: Job> BackgroundWriter<J> {
             to_writer: Some(to_writer),
             spent,
             thread: Some(thread),
-            scratch: Vec::new(),
         })
     }
 
@@ -145,19 +143,23 @@ impl<J: Job> BackgroundWriter<J> {
         Ok(())
     }
 
-    /// As [`BagWriter::write`]: encodes `msg` as CDR here, writes it on the thread.
+    /// As [`BagWriter::write`]: encodes `msg` as CDR here, into the batch, and writes it on
+    /// the thread.
     pub fn write<T: RosMessage>(
         &mut self,
         topic: TopicId,
         log_time_ns: u64,
         msg: &T,
     ) -> Result<()> {
-        let mut data = std::mem::take(&mut self.scratch);
-        let written = encode_payload_into(msg, &mut data)
-            .map_err(|e| bag_error(&self.path, format!("cannot encode {}: {e}", T::ros_type())))
-            .and_then(|()| self.write_raw_published(topic, log_time_ns, log_time_ns, &data));
-        self.scratch = data;
-        written
+        encode_payload_append(msg, &mut self.batch.bytes)
+            .map_err(|e| encode_error::<T>(&self.path, e))?;
+        let end = self.batch.bytes.len();
+        self.push(Entry::Record {
+            topic,
+            log_time_ns,
+            publish_time_ns: log_time_ns,
+            end,
+        })
     }
 
     /// Writes what is left, completes the bag as [`BagWriter::finish`] and returns its path.

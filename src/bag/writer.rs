@@ -41,6 +41,11 @@ impl Default for WriterOptions {
     }
 }
 
+/// A message that cannot be encoded, in the bag `path`.
+pub(super) fn encode_error<T: RosMessage>(path: &Path, e: crate::msgs::CdrError) -> Error {
+    bag_error(path, format!("cannot encode {}: {e}", T::ros_type()))
+}
+
 /// A topic registered with [`BagWriter::add_topic`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct TopicId(pub(crate) u16);
@@ -266,7 +271,7 @@ impl BagWriter {
     ) -> Result<()> {
         let mut data = std::mem::take(&mut self.scratch);
         let written = encode_payload_into(msg, &mut data)
-            .map_err(|e| bag_error(&self.path, format!("cannot encode {}: {e}", T::ros_type())))
+            .map_err(|e| encode_error::<T>(&self.path, e))
             .and_then(|()| self.write_raw(topic, log_time_ns, &data));
         self.scratch = data;
         written

@@ -74,8 +74,16 @@ pub fn encode_payload<T: Serialize>(value: &T) -> Result<Vec<u8>, CdrError> {
 /// from the end of the header, as the serializer counts its own bytes.
 pub fn encode_payload_into<T: Serialize>(value: &T, out: &mut Vec<u8>) -> Result<(), CdrError> {
     out.clear();
+    encode_payload_append(value, out)
+}
+
+/// [`encode_payload`] appended to `out` (payloads back to back, as a batch of them); on an
+/// error `out` is as it was.
+pub fn encode_payload_append<T: Serialize>(value: &T, out: &mut Vec<u8>) -> Result<(), CdrError> {
+    let start = out.len();
     out.extend_from_slice(&ENCAPSULATION_CDR_LE);
     cdr_encoding::to_writer::<T, LittleEndian, _>(&mut *out, value).map_err(|source| {
+        out.truncate(start);
         CdrError::Body {
             ros_type: std::any::type_name::<T>().to_string(),
             source,

@@ -17,8 +17,8 @@ pub mod visualization;
 mod wheel;
 
 pub use cdr::{
-    decode, decode_payload, decode_payload_into, encode, encode_payload, encode_payload_into,
-    read_payload_into, CdrError, DecodeInto, Reader, ENCAPSULATION_CDR_LE,
+    decode, decode_payload, decode_payload_into, encode, encode_payload, encode_payload_append,
+    encode_payload_into, read_payload_into, CdrError, DecodeInto, Reader, ENCAPSULATION_CDR_LE,
 };
 pub use plant::PlantState;
 pub use standard::{Clock, DiagnosticArray, DiagnosticStatus, Header, KeyValue, Time};
