@@ -287,4 +287,23 @@ mod tests {
             assert_eq!(decode_payload::<WheelState>(&buf).unwrap(), m);
         }
     }
+
+    /// Payloads appended back to back after an odd number of bytes are each the payload
+    /// encoded alone (their alignment counts from their own body, not from the buffer).
+    #[test]
+    fn appended_payloads_are_each_the_payload_alone() {
+        let mut buf = vec![0xCD; 5];
+        let mut want = buf.clone();
+        for n in [1usize, 2, 5] {
+            let m = WheelState {
+                header: Header::at(7, "odd"),
+                name: (0..n).map(|i| "x".repeat(i + 2)).collect(),
+                radius_m: vec![0.125; n],
+                ..WheelState::default()
+            };
+            encode_payload_append(&m, &mut buf).unwrap();
+            want.extend(encode_payload(&m).unwrap());
+        }
+        assert_eq!(buf, want);
+    }
 }
