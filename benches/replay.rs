@@ -8,11 +8,11 @@
 //! decoding and validating it as the replay does, without controller or plant (its real-time
 //! factor and its share of the replay's wall time).
 //!
-//! The 1-hour bag is also replayed without an output bag by the release binary (the README's
-//! row), three times, each run between two timings of one rigid-wheel force evaluation
-//! (`rigid_forces_scalar`, the unit of the other benches): its wall time in evaluations, and
-//! what that is on a machine where one evaluation takes 2.6 µs (the slower class the
-//! performance targets were set on).
+//! The 1-hour bag is also replayed by the release binary without an output bag and with one
+//! (the README's rows), three times each, each run between two timings of one rigid-wheel
+//! force evaluation (`rigid_forces_scalar`, the unit of the other benches, `benches/common`):
+//! its wall time in evaluations, and what that is on a machine where one evaluation takes
+//! 2.6 µs (the slower class the performance targets were set on).
 //!
 //! A folder of 8 bags (2 minutes each) is replayed by the release binary with `--jobs 1` and
 //! `--jobs 2` (whole processes, best of three): the speed-up of the folder's parallel replay.
@@ -191,30 +191,41 @@ fn folder_wall(folder: &Path, jobs: usize) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// `replay BAG` by the release binary, no output bag, three runs each between two baselines.
-fn no_output_replay(bag: &Path, simulated_s: f64) {
+/// `replay BAG` by the release binary without an output bag, then with one (`out`, written
+/// on the replay's second thread), three runs each, each between two baselines.
+fn binary_replay(bag: &Path, out: &Path, simulated_s: f64) {
     let exe = env!("CARGO_BIN_EXE_wheel-reconfig");
-    for _ in 0..3 {
-        let before = common::unit_s(7, 20_000);
-        let start = Instant::now();
-        let o = std::process::Command::new(exe)
-            .arg("replay")
-            .arg(bag)
-            .output()
-            .expect("replay");
-        let wall = start.elapsed().as_secs_f64();
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        let base = 0.5 * (before + common::unit_s(7, 20_000));
-        let evaluations = wall / base;
-        println!(
-            "replay {} without an output bag: {wall:.2} s ({:.0}x real time) = {evaluations:.0} \
-             evaluations (baseline {:.3} µs); at 2.6 µs per evaluation: {:.0}x",
-            bag.display(),
-            simulated_s / wall,
-            base * 1e6,
-            simulated_s / (evaluations * 2.6e-6)
-        );
+    for with_out in [false, true] {
+        for _ in 0..3 {
+            let _ = std::fs::remove_file(out);
+            let mut cmd = std::process::Command::new(exe);
+            cmd.arg("replay").arg(bag);
+            if with_out {
+                cmd.arg("--out").arg(out);
+            }
+            let before = common::unit_s(7, 20_000);
+            let start = Instant::now();
+            let o = cmd.output().expect("replay");
+            let wall = start.elapsed().as_secs_f64();
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            let base = 0.5 * (before + common::unit_s(7, 20_000));
+            let evaluations = wall / base;
+            println!(
+                "replay {} {}: {wall:.2} s ({:.0}x real time) = {evaluations:.0} evaluations \
+                 (baseline {:.3} µs); at 2.6 µs per evaluation: {:.0}x",
+                bag.display(),
+                if with_out {
+                    "with an output bag"
+                } else {
+                    "without an output bag"
+                },
+                simulated_s / wall,
+                base * 1e6,
+                simulated_s / (evaluations * 2.6e-6)
+            );
+        }
     }
+    let _ = std::fs::remove_file(out);
 }
 
 /// 8 bags of 2 minutes in one folder, replayed on 1 and on 2 cores.
@@ -279,7 +290,11 @@ fn main() {
         results.push((min, r));
     }
     if !quick {
-        no_output_replay(&dir.join("bench_60min.mcap"), 3600.0);
+        binary_replay(
+            &dir.join("bench_60min.mcap"),
+            &dir.join("out_binary.mcap"),
+            3600.0,
+        );
     }
     let base = &results[0].1;
     let half = spawn(
