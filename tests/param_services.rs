@@ -379,6 +379,15 @@ fn fast_dds_style_related_identity_is_answered_as_rmw_fastrtps_does() {
         .unwrap()
         .create_simple_datareader_no_key(&rr, None)
         .unwrap();
+    let poll = mio_06::Poll::new().unwrap();
+    poll.register(
+        &r,
+        mio_06::Token(0),
+        mio_06::Ready::readable(),
+        mio_06::PollOpt::edge(),
+    )
+    .unwrap();
+    let mut events = mio_06::Events::with_capacity(4);
     // RustDDS's no-key writer cannot tell when it is matched, and the node's reply writer
     // matches our reader independently: a request sent before both are matched is lost
     // (volatile), so send again until a reply comes, as a client's retry would.
@@ -403,13 +412,18 @@ fn fast_dds_style_related_identity_is_answered_as_rmw_fastrtps_does() {
             .unwrap();
         sent.push(id.sequence_number);
         let wait = Instant::now() + Duration::from_millis(500);
-        while got.is_none() && Instant::now() < wait {
+        loop {
             r.drain_read_notifications();
             if let Ok(Some(dcc)) = r.try_take_one() {
                 got = Some((dcc.related_sample_identity(), dcc.into_value()));
-            } else {
-                std::thread::sleep(Duration::from_millis(5));
+                break;
             }
+            let left = wait.saturating_duration_since(Instant::now());
+            if left.is_zero() {
+                break;
+            }
+            // Woken by the reader's data notification (or the time running out).
+            poll.poll(&mut events, Some(left)).unwrap();
         }
     }
     let log = std::fs::read_to_string(&node.1).unwrap_or_default();
