@@ -87,27 +87,36 @@ fn sigkilled_record_is_recovered_but_for_the_last_second() {
         &dir.path().join("record.log"),
     );
     let rate = format!("{STATE_HZ}");
-    let _plant = spawn(
-        &[
+    let mut plant = Command::new(BIN)
+        .args([
             "plant",
             "--course",
             "config/courses/sandy_loam_bump.yaml",
             "--state-rate",
             &rate,
-        ],
-        d,
-        &dir.path().join("plant.log"),
-    );
+            "--status-period",
+            "0.5",
+        ])
+        .current_dir(ROOT)
+        .env("ROS_DOMAIN_ID", d.to_string())
+        .env("RUST_LOG", "info,rustdds=off")
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let plant_log = common::peer::StderrLog::tee(&mut plant, &dir.path().join("plant.log"));
+    let _plant = Proc(plant);
     // Wait until closed chunks hold 5 s of messages (discovery done, data flowing for a
-    // while): recover a copy of the growing .part each time.
+    // while): after each status line of the plant (every 0.5 s of its real-time run),
+    // recover a copy of the growing .part.
     let probe = dir.path().join("probe.mcap");
     let copy = dir.path().join("copy.bin");
     let deadline = Instant::now() + Duration::from_secs(60);
-    loop {
-        assert!(
-            Instant::now() < deadline,
-            "no data recorded: {}",
-            std::fs::read_to_string(dir.path().join("record.log")).unwrap()
+    for status in 1.. {
+        plant_log.wait_for_count(
+            "plant t=",
+            status,
+            deadline.saturating_duration_since(Instant::now()),
         );
         assert!(rec.0.try_wait().unwrap().is_none(), "record exited");
         if let Some(p) = part_file(dir.path()) {
@@ -118,7 +127,6 @@ fn sigkilled_record_is_recovered_but_for_the_last_second() {
                 break;
             }
         }
-        std::thread::sleep(Duration::from_millis(200));
     }
     let killed_at = now_ns();
     rec.0.kill().unwrap();

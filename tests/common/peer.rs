@@ -142,17 +142,22 @@ impl StderrLog {
     /// Waits until a line contains `needle`; panics with the log after `timeout` or when the
     /// stream ends without it.
     pub fn wait_for(&self, needle: &str, timeout: Duration) {
+        self.wait_for_count(needle, 1, timeout)
+    }
+
+    /// Waits until `count` lines contain `needle`; panics as [`StderrLog::wait_for`].
+    pub fn wait_for_count(&self, needle: &str, count: usize, timeout: Duration) {
         let end = Instant::now() + timeout;
         let (lock, cv) = &*self.seen;
         let mut s = lock.lock().unwrap();
         loop {
-            if s.0.lines().any(|l| l.contains(needle)) {
+            if s.0.lines().filter(|l| l.contains(needle)).count() >= count {
                 return;
             }
             let left = end.saturating_duration_since(Instant::now());
             if s.1 || left.is_zero() {
                 panic!(
-                    "no line with '{needle}' in {} within {timeout:?}{}:\n{}",
+                    "not {count} lines with '{needle}' in {} within {timeout:?}{}:\n{}",
                     self.path.display(),
                     if s.1 { " (the stream ended)" } else { "" },
                     s.0
